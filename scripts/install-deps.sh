@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Installs, from Debian 12 packages only, whatever the build needs and is missing.
+# Idempotent: with everything present it changes nothing and touches no network.
+set -euo pipefail
+
+packages=(g++ cmake pkg-config libeigen3-dev libcpp-httplib-dev nlohmann-json3-dev
+          libsqlite3-dev libgtest-dev)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+echo "install-deps: installing ${missing[*]}" >&2
+sudo=""
+[ "$(id -u)" -ne 0 ] && sudo="sudo"
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,13 @@
+# Numerics only: Eigen and the standard library. No I/O, JSON, SQLite or threads here.
+add_library(aeroel_solver
+  run_control.cc
+  structure/beam_element.cc
+  structure/beam_model.cc
+  structure/integrators.cc
+  structure/static_solver.cc
+  structure/modal.cc
+  structure/typical_section.cc
+  signal/prony.cc
+)
+target_include_directories(aeroel_solver PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(aeroel_solver PUBLIC Eigen3::Eigen)

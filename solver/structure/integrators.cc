@@ -1,0 +1,200 @@
+#include "solver/structure/integrators.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include <Eigen/LU>
+
+namespace aeroel::structure {
+
+namespace {
+
+double masked_inf_norm(const Eigen::VectorXd& x, const Eigen::VectorXd& free) {
+  return x.cwiseProduct(free).lpNorm<Eigen::Infinity>();
+}
+
+// Holds supported DOFs at their value: identity rows and columns, zero residual.
+void constrain(const Eigen::VectorXd& free, Eigen::MatrixXd& J, Eigen::VectorXd& r) {
+  for (int i = 0; i < free.size(); ++i) {
+    if (free[i] != 0.0) continue;
+    J.row(i).setZero();
+    J.col(i).setZero();
+    J(i, i) = 1.0;
+    r[i] = 0.0;
+  }
+}
+
+[[noreturn]] void newton_failure(long step, double t, double residual, int iterations,
+                                 double tolerance) {
+  char msg[200];
+  std::snprintf(msg, sizeof msg,
+                "Newton did not converge: relative residual %.3e after %d iterations "
+                "(tolerance %.1e)",
+                residual, iterations, tolerance);
+  throw SolverError(step, t, msg);
+}
+
+// Full Newton on r(p_next) = 0. `evaluate(p_next, r, J, scale)` fills the residual, its
+// Jacobian and the size of the balanced terms.
+template <class Evaluate>
+StepReport newton_solve(Eigen::VectorXd& p_next, const Eigen::VectorXd& free,
+                        const NewtonOptions& newton, long step, double t, Evaluate&& evaluate) {
+  const int n = static_cast<int>(p_next.size());
+  Eigen::VectorXd r(n);
+  Eigen::MatrixXd J(n, n);
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu(n);
+  StepReport report;
+  for (int it = 0;; ++it) {
+    double scale = 0.0;
+    evaluate(p_next, r, J, scale);
+    const double r_norm = masked_inf_norm(r, free);
+    report.residual = scale > 0.0 ? r_norm / scale : r_norm;
+    if (!std::isfinite(report.residual)) {
+      throw SolverError(step, t, "non-finite residual in the Newton iterations");
+    }
+    if (r_norm <= newton.tolerance * scale) break;
+    if (it == newton.max_iterations) {
+      newton_failure(step, t, report.residual, it, newton.tolerance);
+    }
+    constrain(free, J, r);
+    lu.compute(J);
+    p_next -= lu.solve(r);
+    report.iterations = it + 1;
+  }
+  return report;
+}
+
+Eigen::VectorXd initial_acceleration(const BeamModel& model, const BeamState& state,
+                                     const Eigen::VectorXd& mass, const Eigen::VectorXd& free,
+                                     const Eigen::VectorXd& gravity) {
+  Eigen::VectorXd f_i;
+  internal_force(model, state.p, f_i, nullptr);
+  const Eigen::VectorXd net = applied_loads(model, state.t) + gravity - f_i;
+  Eigen::VectorXd a = Eigen::VectorXd::Zero(mass.size());
+  for (int i = 0; i < mass.size(); ++i) {
+    if (mass[i] > 0.0 && free[i] != 0.0) a[i] = net[i] / mass[i];
+  }
+  return a;
+}
+
+}  // namespace
+
+TrapezoidalIntegrator::TrapezoidalIntegrator(const BeamModel& model, NewtonOptions newton)
+    : model_(model),
+      newton_(newton),
+      mass_(lumped_mass(model)),
+      free_(free_dofs(model)),
+      gravity_(gravity_loads(model)) {}
+
+void TrapezoidalIntegrator::initialize(BeamState& state) const {
+  state.a = initial_acceleration(model_, state, mass_, free_, gravity_);
+}
+
+StepReport TrapezoidalIntegrator::step(BeamState& state, double dt) const {
+  const double t_next = state.t + dt;
+  const Eigen::VectorXd f_e_next = applied_loads(model_, t_next);
+  const Eigen::VectorXd load_next = f_e_next + gravity_;
+  const double c = 4.0 / (dt * dt);
+  Eigen::VectorXd p_next = state.p + dt * state.v + 0.5 * dt * dt * state.a;
+  Eigen::VectorXd f_i;
+  const StepReport report = newton_solve(
+      p_next, free_, newton_, state.step + 1, t_next,
+      [&](const Eigen::VectorXd& p, Eigen::VectorXd& r, Eigen::MatrixXd& J, double& scale) {
+        const Eigen::VectorXd inertia =
+            mass_.cwiseProduct(c * (p - state.p - dt * state.v) - state.a);
+        internal_force(model_, p, f_i, &J);
+        r = inertia + f_i - load_next;
+        J.diagonal() += c * mass_;
+        scale = std::max({masked_inf_norm(inertia, free_), masked_inf_norm(f_i, free_),
+                          masked_inf_norm(load_next, free_)});
+      });
+  const Eigen::VectorXd dp = p_next - state.p;
+  const Eigen::VectorXd a_next = c * (dp - dt * state.v) - state.a;
+  state.external_work += 0.5 * (applied_loads(model_, state.t) + f_e_next).dot(dp);
+  state.v += 0.5 * dt * (state.a + a_next);
+  state.a = a_next;
+  state.p = p_next;
+  state.t = t_next;
+  ++state.step;
+  return report;
+}
+
+IcecIntegrator::IcecIntegrator(const BeamModel& model, NewtonOptions newton)
+    : model_(model),
+      newton_(newton),
+      mass_(lumped_mass(model)),
+      free_(free_dofs(model)),
+      gravity_(gravity_loads(model)) {}
+
+void IcecIntegrator::initialize(BeamState& state) const {
+  state.a = initial_acceleration(model_, state, mass_, free_, gravity_);
+}
+
+StepReport IcecIntegrator::step(BeamState& state, double dt) const {
+  const double t_next = state.t + dt;
+  // Eq. (47): the external load enters at the midstep, so its work f_e^T dp is the energy
+  // the discrete system receives.
+  const Eigen::VectorXd f_e_mid = applied_loads(model_, state.t + 0.5 * dt);
+  const Eigen::VectorXd load_mid = f_e_mid + gravity_;
+  const double c = 2.0 / (dt * dt);
+  Eigen::VectorXd p_next = state.p + dt * state.v;
+  Eigen::VectorXd f_mid;
+  const StepReport report = newton_solve(
+      p_next, free_, newton_, state.step + 1, t_next,
+      [&](const Eigen::VectorXd& p, Eigen::VectorXd& r, Eigen::MatrixXd& J, double& scale) {
+        // M (v_next - v)/dt with v_next = 2 dp/dt - v.
+        const Eigen::VectorXd inertia = mass_.cwiseProduct(c * (p - state.p - dt * state.v));
+        midpoint_internal_force(model_, state.p, p, f_mid, &J);
+        r = inertia + f_mid - load_mid;
+        J.diagonal() += c * mass_;
+        scale = std::max({masked_inf_norm(inertia, free_), masked_inf_norm(f_mid, free_),
+                          masked_inf_norm(load_mid, free_)});
+      });
+  const Eigen::VectorXd dp = p_next - state.p;
+  const Eigen::VectorXd v_next = 2.0 / dt * dp - state.v;
+  state.external_work += f_e_mid.dot(dp);
+  state.a = (v_next - state.v) / dt;
+  state.v = v_next;
+  state.p = p_next;
+  state.t = t_next;
+  ++state.step;
+  return report;
+}
+
+namespace {
+
+template <class Integrator>
+BeamState run(const Integrator& integrator, const BeamModel& model, const BeamState& initial,
+              const SimulationOptions& options,
+              const std::function<void(const BeamSample&)>& on_sample,
+              const ProgressCallback& progress) {
+  BeamState state = initial;
+  integrator.initialize(state);
+  const long steps = std::lround(options.t_end / options.dt);
+  const long every = std::max(1, options.output_every);
+  if (on_sample) on_sample(BeamSample{state, energy(model, state), StepReport{}});
+  for (long n = 0; n < steps; ++n) {
+    const StepReport report = integrator.step(state, options.dt);
+    if (on_sample && (state.step % every == 0 || n + 1 == steps)) {
+      on_sample(BeamSample{state, energy(model, state), report});
+    }
+    if (progress && !progress(Progress{state.step, steps, state.t})) throw Cancelled(state.step);
+  }
+  return state;
+}
+
+}  // namespace
+
+BeamState simulate(const BeamModel& model, const BeamState& initial,
+                   const SimulationOptions& options,
+                   const std::function<void(const BeamSample&)>& on_sample,
+                   const ProgressCallback& progress) {
+  if (options.integrator == IntegratorKind::Trapezoidal) {
+    return run(TrapezoidalIntegrator(model, options.newton), model, initial, options, on_sample,
+               progress);
+  }
+  return run(IcecIntegrator(model, options.newton), model, initial, options, on_sample,
+             progress);
+}
+
+}  // namespace aeroel::structure

@@ -1,0 +1,81 @@
+// Time integrators for a BeamModel (paper sec. III.B): the nonlinear trapezoidal rule and
+// Crisfield's implicit corotational energy-conserving scheme (ICEC), both with full Newton
+// iterations. They are separate types over the same model and state.
+//
+// Trapezoidal rule (Newmark, beta = 1/4, gamma = 1/2), equilibrium at t + dt:
+//   M a_next + f_i(p_next) = f_e(t + dt),
+//   p_next = p + dt v + dt^2/4 (a + a_next),  v_next = v + dt/2 (a + a_next).
+// ICEC, eq. (47)-(49): the midpoint rule with Crisfield's midpoint internal force,
+//   M (v_next - v)/dt + f_mid(p, p_next) = f_e(t + dt/2),  p_next - p = dt/2 (v + v_next),
+// whose energy balance is exact: Delta(K + U + V_g) = f_e(t + dt/2)^T (p_next - p).
+//
+// Newton stops when ||r||_inf <= tolerance * max(||M dv/dt||_inf, ||f_i||_inf, ||f_e||_inf)
+// (the size of the terms the residual balances), or the update is at round-off level.
+// Failing that within max_iterations it throws SolverError with the residual.
+#pragma once
+
+#include "solver/run_control.h"
+#include "solver/structure/beam_model.h"
+
+namespace aeroel::structure {
+
+struct NewtonOptions {
+  double tolerance = 1e-10;  // relative residual
+  int max_iterations = 30;
+};
+
+struct StepReport {
+  int iterations = 0;
+  double residual = 0.0;  // relative residual at convergence
+};
+
+enum class IntegratorKind { Trapezoidal, Icec };
+
+class TrapezoidalIntegrator {
+ public:
+  TrapezoidalIntegrator(const BeamModel& model, NewtonOptions newton);
+  // Sets the accelerations of `state` from equilibrium at its time: M a = f_e - f_i.
+  void initialize(BeamState& state) const;
+  StepReport step(BeamState& state, double dt) const;
+
+ private:
+  const BeamModel& model_;
+  NewtonOptions newton_;
+  Eigen::VectorXd mass_, free_, gravity_;
+};
+
+class IcecIntegrator {
+ public:
+  IcecIntegrator(const BeamModel& model, NewtonOptions newton);
+  void initialize(BeamState& state) const;
+  StepReport step(BeamState& state, double dt) const;
+
+ private:
+  const BeamModel& model_;
+  NewtonOptions newton_;
+  Eigen::VectorXd mass_, free_, gravity_;
+};
+
+// One output sample of a simulation.
+struct BeamSample {
+  const BeamState& state;
+  Energy energy;
+  StepReport report;  // of the step that produced the state (zero at t = 0)
+};
+
+struct SimulationOptions {
+  IntegratorKind integrator = IntegratorKind::Icec;
+  double dt = 0.0;
+  double t_end = 0.0;
+  int output_every = 1;  // steps between samples; the first and last states are always sampled
+  NewtonOptions newton;
+};
+
+// Integrates from `initial` to t_end, calling `on_sample` at t = 0, every output_every
+// steps and at the end, and `progress` after every step. Returns the final state.
+BeamState simulate(const BeamModel& model, const BeamState& initial,
+                   const SimulationOptions& options,
+                   const std::function<void(const BeamSample&)>& on_sample,
+                   const ProgressCallback& progress = {});
+
+}  // namespace aeroel::structure

@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds, and runs every test label (unit, verification,
+# validation, service, benchmark). Exit status is ctest's.
+set -euo pipefail
+cd "$(dirname "$0")"
+scripts/install-deps.sh
+scripts/build.sh
+cd build
+jobs=$(nproc 2>/dev/null || echo 2)
+ctest --output-on-failure -j "$jobs" --timeout 1500
