@@ -133,6 +133,16 @@ Eigen::VectorXd gravity_loads(const BeamModel& model) {
   return f;
 }
 
+double model_extent(const BeamModel& model) {
+  if (model.nodes.empty()) return 0.0;
+  Vec2 lo = model.nodes[0], hi = model.nodes[0];
+  for (const Vec2& x : model.nodes) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  return (hi - lo).norm();
+}
+
 double last_load_time(const BeamModel& model) {
   double t = 0.0;
   for (const NodalLoad& load : model.loads) t = std::max(t, load.t_end);

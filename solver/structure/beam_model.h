@@ -90,6 +90,9 @@ void midpoint_internal_force(const BeamModel& model, const Eigen::VectorXd& p_t,
 Eigen::VectorXd applied_loads(const BeamModel& model, double t);
 // Weight of the lumped masses, constant.
 Eigen::VectorXd gravity_loads(const BeamModel& model);
+// Largest distance between initial node positions.
+double model_extent(const BeamModel& model);
+
 // The last time at which a nodal load acts (0 without loads).
 double last_load_time(const BeamModel& model);
 

@@ -1,9 +1,6 @@
 #include "solver/structure/integrators.h"
 
 #include <cmath>
-#include <cstdio>
-
-#include <Eigen/LU>
 
 namespace aeroel::structure {
 
@@ -11,57 +8,6 @@ namespace {
 
 double masked_inf_norm(const Eigen::VectorXd& x, const Eigen::VectorXd& free) {
   return x.cwiseProduct(free).lpNorm<Eigen::Infinity>();
-}
-
-// Holds supported DOFs at their value: identity rows and columns, zero residual.
-void constrain(const Eigen::VectorXd& free, Eigen::MatrixXd& J, Eigen::VectorXd& r) {
-  for (int i = 0; i < free.size(); ++i) {
-    if (free[i] != 0.0) continue;
-    J.row(i).setZero();
-    J.col(i).setZero();
-    J(i, i) = 1.0;
-    r[i] = 0.0;
-  }
-}
-
-[[noreturn]] void newton_failure(long step, double t, double residual, int iterations,
-                                 double tolerance) {
-  char msg[200];
-  std::snprintf(msg, sizeof msg,
-                "Newton did not converge: relative residual %.3e after %d iterations "
-                "(tolerance %.1e)",
-                residual, iterations, tolerance);
-  throw SolverError(step, t, msg);
-}
-
-// Full Newton on r(p_next) = 0. `evaluate(p_next, r, J, scale)` fills the residual, its
-// Jacobian and the size of the balanced terms.
-template <class Evaluate>
-StepReport newton_solve(Eigen::VectorXd& p_next, const Eigen::VectorXd& free,
-                        const NewtonOptions& newton, long step, double t, Evaluate&& evaluate) {
-  const int n = static_cast<int>(p_next.size());
-  Eigen::VectorXd r(n);
-  Eigen::MatrixXd J(n, n);
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu(n);
-  StepReport report;
-  for (int it = 0;; ++it) {
-    double scale = 0.0;
-    evaluate(p_next, r, J, scale);
-    const double r_norm = masked_inf_norm(r, free);
-    report.residual = scale > 0.0 ? r_norm / scale : r_norm;
-    if (!std::isfinite(report.residual)) {
-      throw SolverError(step, t, "non-finite residual in the Newton iterations");
-    }
-    if (r_norm <= newton.tolerance * scale) break;
-    if (it == newton.max_iterations) {
-      newton_failure(step, t, report.residual, it, newton.tolerance);
-    }
-    constrain(free, J, r);
-    lu.compute(J);
-    p_next -= lu.solve(r);
-    report.iterations = it + 1;
-  }
-  return report;
 }
 
 Eigen::VectorXd initial_acceleration(const BeamModel& model, const BeamState& state,
@@ -84,7 +30,8 @@ TrapezoidalIntegrator::TrapezoidalIntegrator(const BeamModel& model, NewtonOptio
       newton_(newton),
       mass_(lumped_mass(model)),
       free_(free_dofs(model)),
-      gravity_(gravity_loads(model)) {}
+      gravity_(gravity_loads(model)),
+      extent_(model_extent(model)) {}
 
 void TrapezoidalIntegrator::initialize(BeamState& state) const {
   state.a = initial_acceleration(model_, state, mass_, free_, gravity_);
@@ -98,7 +45,7 @@ StepReport TrapezoidalIntegrator::step(BeamState& state, double dt) const {
   Eigen::VectorXd p_next = state.p + dt * state.v + 0.5 * dt * dt * state.a;
   Eigen::VectorXd f_i;
   const StepReport report = newton_solve(
-      p_next, free_, newton_, state.step + 1, t_next,
+      p_next, free_, extent_, newton_, state.step + 1, t_next, "Newton",
       [&](const Eigen::VectorXd& p, Eigen::VectorXd& r, Eigen::MatrixXd& J, double& scale) {
         const Eigen::VectorXd inertia =
             mass_.cwiseProduct(c * (p - state.p - dt * state.v) - state.a);
@@ -124,7 +71,8 @@ IcecIntegrator::IcecIntegrator(const BeamModel& model, NewtonOptions newton)
       newton_(newton),
       mass_(lumped_mass(model)),
       free_(free_dofs(model)),
-      gravity_(gravity_loads(model)) {}
+      gravity_(gravity_loads(model)),
+      extent_(model_extent(model)) {}
 
 void IcecIntegrator::initialize(BeamState& state) const {
   state.a = initial_acceleration(model_, state, mass_, free_, gravity_);
@@ -140,7 +88,7 @@ StepReport IcecIntegrator::step(BeamState& state, double dt) const {
   Eigen::VectorXd p_next = state.p + dt * state.v;
   Eigen::VectorXd f_mid;
   const StepReport report = newton_solve(
-      p_next, free_, newton_, state.step + 1, t_next,
+      p_next, free_, extent_, newton_, state.step + 1, t_next, "Newton",
       [&](const Eigen::VectorXd& p, Eigen::VectorXd& r, Eigen::MatrixXd& J, double& scale) {
         // M (v_next - v)/dt with v_next = 2 dp/dt - v.
         const Eigen::VectorXd inertia = mass_.cwiseProduct(c * (p - state.p - dt * state.v));

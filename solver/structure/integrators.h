@@ -9,25 +9,15 @@
 //   M (v_next - v)/dt + f_mid(p, p_next) = f_e(t + dt/2),  p_next - p = dt/2 (v + v_next),
 // whose energy balance is exact: Delta(K + U + V_g) = f_e(t + dt/2)^T (p_next - p).
 //
-// Newton stops when ||r||_inf <= tolerance * max(||M dv/dt||_inf, ||f_i||_inf, ||f_e||_inf)
-// (the size of the terms the residual balances), or the update is at round-off level.
-// Failing that within max_iterations it throws SolverError with the residual.
+// Newton (newton.h) balances the residual against max(||M dv/dt||, ||f_i||, ||f_e||) and
+// throws SolverError with the residual when it fails.
 #pragma once
 
 #include "solver/run_control.h"
 #include "solver/structure/beam_model.h"
+#include "solver/structure/newton.h"
 
 namespace aeroel::structure {
-
-struct NewtonOptions {
-  double tolerance = 1e-10;  // relative residual
-  int max_iterations = 30;
-};
-
-struct StepReport {
-  int iterations = 0;
-  double residual = 0.0;  // relative residual at convergence
-};
 
 enum class IntegratorKind { Trapezoidal, Icec };
 
@@ -42,6 +32,7 @@ class TrapezoidalIntegrator {
   const BeamModel& model_;
   NewtonOptions newton_;
   Eigen::VectorXd mass_, free_, gravity_;
+  double extent_;
 };
 
 class IcecIntegrator {
@@ -54,6 +45,7 @@ class IcecIntegrator {
   const BeamModel& model_;
   NewtonOptions newton_;
   Eigen::VectorXd mass_, free_, gravity_;
+  double extent_;
 };
 
 // One output sample of a simulation.

@@ -18,7 +18,7 @@ struct StaticResult {
   std::vector<StepReport> increments;
 };
 
-// Throws SolverError (step = increment, time = load factor) if Newton fails.
+// Throws SolverError (step = load increment, "time" = load factor) if Newton fails.
 StaticResult solve_static(const BeamModel& model, const StaticOptions& options);
 
 }  // namespace aeroel::structure
