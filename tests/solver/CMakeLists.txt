@@ -1,3 +1,5 @@
 aeroel_test(beam_element_test unit structure/beam_element_test.cc LIBS aeroel_solver)
 aeroel_test(modal_test verification structure/modal_test.cc LIBS aeroel_solver)
 aeroel_test(static_solver_test verification structure/static_solver_test.cc LIBS aeroel_solver)
+aeroel_test(typical_section_test verification structure/typical_section_test.cc LIBS aeroel_solver)
+aeroel_test(integrators_test unit structure/integrators_test.cc LIBS aeroel_solver)

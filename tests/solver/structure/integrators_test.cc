@@ -1,0 +1,87 @@
+// Unit tests of the integrators' Newton iterations: quadratic convergence of the ICEC step
+// on its tangent (A2)-(A7), and the failure report when Newton cannot converge.
+#include "solver/structure/integrators.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include <Eigen/LU>
+#include <gtest/gtest.h>
+
+#include "tests/solver/structure/line_model.h"
+
+namespace aeroel::structure {
+namespace {
+
+// A free beam, pushed and twisted at one end (the flying-beam layout of notes sec. 7).
+BeamModel pushed_beam() {
+  BeamModel model = testing::line_model(Vec2(0, 8), Vec2(6, 0), 10, BeamSection{1e4, 100, 1, 10});
+  model.loads.push_back(NodalLoad{10, 8.0, 0.0, 80.0, 0.0, 2.5});
+  return model;
+}
+
+TEST(Integrators, IcecNewtonConvergesQuadratically) {
+  const BeamModel model = pushed_beam();
+  const IcecIntegrator icec(model, NewtonOptions{});
+  BeamState s = rest_state(model);
+  icec.initialize(s);
+  const double dt = 0.1;
+  for (int n = 0; n < 20; ++n) icec.step(s, dt);  // well into large rotations
+
+  // Repeat the next step by hand, recording the residual after each Newton update.
+  const Eigen::VectorXd m = lumped_mass(model);
+  const Eigen::VectorXd f_e = applied_loads(model, s.t + 0.5 * dt);
+  Eigen::VectorXd p = s.p + dt * s.v, f;
+  Eigen::MatrixXd K;
+  std::vector<double> residuals;
+  for (int it = 0; it < 6; ++it) {
+    midpoint_internal_force(model, s.p, p, f, &K);
+    const Eigen::VectorXd r = m.cwiseProduct(2.0 / (dt * dt) * (p - s.p - dt * s.v)) + f - f_e;
+    residuals.push_back(r.lpNorm<Eigen::Infinity>());
+    K.diagonal() += 2.0 / (dt * dt) * m;
+    p -= K.partialPivLu().solve(r);
+  }
+  for (size_t k = 0; k < residuals.size(); ++k) std::printf("iteration %zu: |r| = %.3e\n", k, residuals[k]);
+  // Quadratic convergence: while above round-off (1e-9 of the load 80), each residual is
+  // below the square of the previous one times a modest constant, and falls by orders.
+  for (size_t k = 1; k < residuals.size() && residuals[k] > 1e-9 * 80; ++k) {
+    EXPECT_LT(residuals[k], 1e-2 * residuals[k - 1]) << "iteration " << k;
+    EXPECT_LT(residuals[k], 10.0 * residuals[k - 1] * residuals[k - 1]) << "iteration " << k;
+  }
+  EXPECT_LT(residuals.back(), 1e-9 * 80);
+}
+
+TEST(Integrators, NewtonFailureNamesStepAndTime) {
+  const BeamModel model = pushed_beam();
+  SimulationOptions options;
+  options.dt = 0.1;
+  options.t_end = 1.0;
+  options.newton = NewtonOptions{1e-12, 1};
+  try {
+    simulate(model, rest_state(model), options, {});
+    FAIL() << "expected a SolverError";
+  } catch (const SolverError& e) {
+    EXPECT_EQ(e.step(), 1);
+    EXPECT_NEAR(e.time(), 0.1, 1e-12);
+    EXPECT_NE(std::string(e.what()).find("step 1 (t = 0.1)"), std::string::npos) << e.what();
+    EXPECT_NE(e.reason().find("after 1 iterations"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Integrators, ProgressCallbackCancels) {
+  const BeamModel model = pushed_beam();
+  SimulationOptions options;
+  options.dt = 0.1;
+  options.t_end = 1.0;
+  long seen = 0;
+  EXPECT_THROW(simulate(model, rest_state(model), options, {},
+                        [&](const Progress& p) {
+                          seen = p.step;
+                          return p.step < 3;
+                        }),
+               Cancelled);
+  EXPECT_EQ(seen, 3);
+}
+
+}  // namespace
+}  // namespace aeroel::structure
