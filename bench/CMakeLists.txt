@@ -1,0 +1,4 @@
+add_executable(bench_structure bench_structure.cc)
+target_link_libraries(bench_structure PRIVATE aeroel_api)
+add_test(NAME bench_structure COMMAND bench_structure 5)
+set_tests_properties(bench_structure PROPERTIES LABELS benchmark)

@@ -1,0 +1,94 @@
+#include "api/case.h"
+
+#include <string>
+
+namespace aeroel::api {
+
+namespace {
+
+template <class KindCase>
+Result<Case> parse_kind(const Json& document, Result<KindCase> (*parse)(const Json&)) {
+  Result<KindCase> parsed = parse(document);
+  if (!parsed.ok()) return parsed.errors();
+  return Case{CaseBody(std::move(parsed).value())};
+}
+
+struct KindEntry {
+  std::string_view name;
+  Result<Case> (*parse)(const Json&);
+};
+
+// One line per case kind.
+const KindEntry kKinds[] = {
+    {StructureCase::kind,
+     [](const Json& d) { return parse_kind<StructureCase>(d, parse_structure_case); }},
+};
+
+std::string valid_kinds_rule() {
+  std::string rule = "unknown kind; valid kinds:";
+  bool first = true;
+  for (const KindEntry& k : kKinds) {
+    rule += (first ? " " : ", ") + std::string(k.name);
+    first = false;
+  }
+  return rule;
+}
+
+// nlohmann's what() starts with "[json.exception.parse_error.101] "; the rest is the message.
+std::string without_exception_id(const char* what) {
+  const std::string message = what;
+  const auto close = message.find("] ");
+  return close == std::string::npos ? message : message.substr(close + 2);
+}
+
+}  // namespace
+
+std::string_view Case::kind() const {
+  return std::visit([](const auto& c) -> std::string_view { return c.kind; }, body);
+}
+
+const std::string& Case::name() const {
+  return std::visit([](const auto& c) -> const std::string& { return c.name; }, body);
+}
+
+const Json& Case::filled() const {
+  return std::visit([](const auto& c) -> const Json& { return c.filled; }, body);
+}
+
+std::vector<std::string_view> case_kinds() {
+  std::vector<std::string_view> names;
+  for (const KindEntry& k : kKinds) names.push_back(k.name);
+  return names;
+}
+
+Result<Case> parse_case(const Json& document) {
+  if (!document.is_object()) return FieldError{"(document)", nullptr, "must be a JSON object"};
+  const auto kind = document.find("kind");
+  if (kind == document.end()) return FieldError{"kind", nullptr, "required"};
+  if (!kind->is_string()) return FieldError{"kind", *kind, "must be a string"};
+  for (const KindEntry& k : kKinds) {
+    if (kind->get<std::string>() == k.name) return k.parse(document);
+  }
+  return FieldError{"kind", *kind, valid_kinds_rule()};
+}
+
+Result<Json> parse_json_text(std::string_view text) {
+  try {
+    return Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    return FieldError{"(document)", nullptr,
+                      "not valid JSON (byte " + std::to_string(e.byte) +
+                          "): " + without_exception_id(e.what())};
+  } catch (const Json::exception& e) {
+    // A number too large for a double, say: no byte position is known.
+    return FieldError{"(document)", nullptr, "not valid JSON: " + without_exception_id(e.what())};
+  }
+}
+
+Result<Case> parse_case_text(std::string_view text) {
+  Result<Json> document = parse_json_text(text);
+  if (!document.ok()) return document.errors();
+  return parse_case(document.value());
+}
+
+}  // namespace aeroel::api

@@ -1,0 +1,40 @@
+// A case file: a JSON object whose "kind" picks the parser of one case kind.
+//
+// Each kind lives in its own file (structure_case.h today; "flow" and "aeroelastic" come
+// with their issues). Adding one means that file, its alternative in CaseBody and its line
+// in the kind table of case.cc.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "api/errors.h"
+#include "api/structure_case.h"
+
+namespace aeroel::api {
+
+using CaseBody = std::variant<StructureCase>;
+
+struct Case {
+  CaseBody body;
+
+  std::string_view kind() const;
+  const std::string& name() const;
+  // The case with every default written out: re-parsing it gives the same case.
+  const Json& filled() const;
+};
+
+// The kinds parse_case accepts, in the order of the kind table.
+std::vector<std::string_view> case_kinds();
+
+// Every violated rule of the document, or the case.
+Result<Case> parse_case(const Json& document);
+// As parse_case, from text; text that is not JSON gives one error at "(document)" naming
+// the byte where parsing stopped.
+Result<Case> parse_case_text(std::string_view text);
+// Text to JSON, with the same "(document)" error.
+Result<Json> parse_json_text(std::string_view text);
+
+}  // namespace aeroel::api

@@ -1,0 +1,70 @@
+#include "api/presets.h"
+
+#include <string>
+
+namespace aeroel::api {
+
+namespace {
+
+struct Preset {
+  PresetInfo info;
+  std::string_view json;
+};
+
+// Method notes sec. 7. Keys left out take their documented defaults.
+const Preset kPresets[] = {
+    {{"cantilever-gravity",
+      "Problem 1: cantilever, L = 1 m, 4 elements, released from rest under gravity, 0-2 s"},
+     R"({
+  "kind": "structure",
+  "name": "cantilever-gravity",
+  "integrator": "icec",
+  "time": {"dt_s": 0.001, "t_end_s": 2.0},
+  "members": [{"start_m": [0, 0], "end_m": [1, 0], "elements": 4,
+               "EA_N": 1e6, "EI_N_m2": 1, "rhoA_kg_per_m": 1, "rhoI_kg_m": 0}],
+  "supports": [{"at_m": [0, 0], "u": true, "v": true, "theta": true}],
+  "gravity_m_per_s2": [0, -9.81]
+})"},
+    {{"free-chain",
+      "Problem 2: free-free chain of 4 elements, moving at 1 m/s and spinning at 1 rad/s, 0-20 s"},
+     R"({
+  "kind": "structure",
+  "name": "free-chain",
+  "integrator": "icec",
+  "time": {"dt_s": 0.1, "t_end_s": 20.0},
+  "members": [{"start_m": [0, 0], "end_m": [4, 0], "elements": 4,
+               "EA_N": 1e4, "EI_N_m2": 10, "rhoA_kg_per_m": 1, "rhoI_kg_m": 0}],
+  "initial_velocity": {"translation_m_per_s": [1, 0], "angular_rad_per_s": 1, "about_m": [2, 0]}
+})"},
+    {{"flying-beam",
+      "Simo & Vu-Quoc flying beam: free beam of length 10 pushed and twisted for 2.5 s, 0-15 s"},
+     R"({
+  "kind": "structure",
+  "name": "flying-beam",
+  "integrator": "icec",
+  "time": {"dt_s": 0.1, "t_end_s": 15.0},
+  "members": [{"start_m": [0, 8], "end_m": [6, 0], "elements": 10,
+               "EA_N": 1e4, "EI_N_m2": 100, "rhoA_kg_per_m": 1, "rhoI_kg_m": 10}],
+  "loads": [{"at_m": [6, 0], "fx_N": 8, "fy_N": 0, "moment_N_m": 80,
+             "t_start_s": 0, "t_end_s": 2.5}]
+})"},
+};
+
+}  // namespace
+
+std::vector<PresetInfo> presets() {
+  std::vector<PresetInfo> list;
+  for (const Preset& p : kPresets) list.push_back(p.info);
+  return list;
+}
+
+Result<Json> preset(std::string_view name) {
+  std::string valid;
+  for (const Preset& p : kPresets) {
+    if (p.info.name == name) return Json::parse(p.json);
+    valid += (valid.empty() ? "" : ", ") + std::string(p.info.name);
+  }
+  return FieldError{"preset", std::string(name), "unknown preset; valid presets: " + valid};
+}
+
+}  // namespace aeroel::api

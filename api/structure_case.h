@@ -1,0 +1,40 @@
+// The "structure" case kind: a plane frame of corotational beams (solver/structure/) read
+// from JSON in SI units. docs/case-format.md documents every key; api/case.schema.json is
+// the same format as a JSON Schema.
+//
+// Members are straight lines split into equal elements. Nodes that coincide within 1e-9 of
+// the model's largest extent are merged, so members sharing an end point form a frame;
+// nodes are numbered in order of first appearance. Supports, springs, point masses and
+// loads name their node by position (`at_m`).
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "api/errors.h"
+#include "solver/structure/beam_model.h"
+#include "solver/structure/integrators.h"
+
+namespace aeroel::api {
+
+struct StructureCase {
+  static constexpr std::string_view kind = "structure";
+
+  std::string name;
+  Json filled;  // the case with every default written out
+  structure::BeamModel model;
+  structure::BeamState initial;
+  structure::SimulationOptions options;
+  std::vector<structure::Vec2> nodes_m;  // initial node positions, by node number
+};
+
+// Every violated rule, or the case.
+Result<StructureCase> parse_structure_case(const Json& document);
+
+// Limits that keep one job within reason: the time steps of a run and the elements of the
+// model (each Newton iteration factors a dense matrix of 3 x nodes rows).
+inline constexpr double kMaxSteps = 1e7;
+inline constexpr long kMaxElements = 1000;
+
+}  // namespace aeroel::api

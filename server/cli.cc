@@ -1,0 +1,184 @@
+#include "server/cli.h"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <iomanip>
+#include <optional>
+#include <sstream>
+
+#include "api/case.h"
+#include "api/case_schema.h"
+#include "api/json_text.h"
+#include "api/overrides.h"
+#include "api/presets.h"
+
+namespace aeroel::server {
+
+namespace {
+
+struct RunArguments {
+  std::optional<std::string> case_path;
+  std::optional<std::string> preset;
+  std::optional<std::string> out_dir;
+  std::vector<std::string> assignments;  // --set path=value, in order
+};
+
+int print_errors(std::ostream& err, const api::Errors& errors) {
+  for (const api::FieldError& e : errors) err << api::to_string(e) << "\n";
+  return kExitInvalid;
+}
+
+int usage_error(std::ostream& err, const std::string& message) {
+  err << "aeroel: " << message << "\n\n" << usage();
+  return kExitInvalid;
+}
+
+// The file's text, or a message naming the file and why it could not be read.
+api::Result<std::string> read_text_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    return api::FieldError{path, nullptr, "cannot read: is a directory"};
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    return api::FieldError{path, nullptr, std::string("cannot read: ") + std::strerror(errno)};
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) return api::FieldError{path, nullptr, "cannot read: read error"};
+  return text.str();
+}
+
+api::Result<api::Json> read_case_file(const std::string& path) {
+  api::Result<std::string> text = read_text_file(path);
+  if (!text.ok()) return text.errors();
+  return api::parse_json_text(text.value());
+}
+
+std::optional<std::string> parse_run_arguments(const std::vector<std::string>& args,
+                                               RunArguments& run) {
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    const bool has_value = i + 1 < args.size();
+    if (a == "--preset" || a == "--out" || a == "--set") {
+      if (!has_value) return a + " needs a value";
+      const std::string& value = args[++i];
+      if (a == "--preset") run.preset = value;
+      if (a == "--out") run.out_dir = value;
+      if (a == "--set") run.assignments.push_back(value);
+    } else if (a.size() > 1 && a[0] == '-') {
+      return "unknown option " + a;
+    } else if (run.case_path) {
+      return "more than one case file";
+    } else {
+      run.case_path = a;
+    }
+  }
+  if (run.case_path.has_value() == run.preset.has_value()) {
+    return "run needs exactly one of CASE.json and --preset NAME";
+  }
+  return std::nullopt;
+}
+
+int command_run(const std::vector<std::string>& args, RunContext& context) {
+  RunArguments run;
+  if (const auto problem = parse_run_arguments(args, run)) {
+    return usage_error(context.err, *problem);
+  }
+  api::Result<api::Json> document =
+      run.preset ? api::preset(*run.preset) : read_case_file(*run.case_path);
+  if (!document.ok()) return print_errors(context.err, document.errors());
+  api::Errors errors;
+  for (const std::string& assignment : run.assignments) {
+    if (auto e = api::apply_assignment(document.value(), assignment)) errors.push_back(*e);
+  }
+  if (!errors.empty()) return print_errors(context.err, errors);
+  const api::Result<api::Case> c = api::parse_case(document.value());
+  if (!c.ok()) return print_errors(context.err, c.errors());
+  const std::filesystem::path dir = run.out_dir ? std::filesystem::path(*run.out_dir)
+                                                : std::filesystem::path("out") / c.value().name();
+  return run_case(c.value(), dir, context);
+}
+
+int command_validate(const std::vector<std::string>& args, RunContext& context) {
+  if (args.size() != 2) return usage_error(context.err, "validate needs one CASE.json");
+  const api::Result<api::Json> document = read_case_file(args[1]);
+  if (!document.ok()) return print_errors(context.err, document.errors());
+  const api::Result<api::Case> c = api::parse_case(document.value());
+  if (!c.ok()) return print_errors(context.err, c.errors());
+  context.out << "ok: " << c.value().name() << " (" << c.value().kind() << ")\n";
+  return kExitOk;
+}
+
+int command_presets(const std::vector<std::string>& args, RunContext& context) {
+  if (args.size() != 1) return usage_error(context.err, "presets takes no arguments");
+  std::size_t width = 0;
+  for (const api::PresetInfo& p : api::presets()) width = std::max(width, p.name.size());
+  for (const api::PresetInfo& p : api::presets()) {
+    context.out << std::left << std::setw(static_cast<int>(width + 2)) << p.name
+                << p.description << "\n";
+  }
+  return kExitOk;
+}
+
+int command_preset(const std::vector<std::string>& args, RunContext& context) {
+  if (args.size() != 2) return usage_error(context.err, "preset needs one NAME");
+  const api::Result<api::Json> document = api::preset(args[1]);
+  if (!document.ok()) return print_errors(context.err, document.errors());
+  context.out << api::pretty_json(document.value());
+  return kExitOk;
+}
+
+int command_schema(const std::vector<std::string>& args, RunContext& context) {
+  if (args.size() != 1) return usage_error(context.err, "schema takes no arguments");
+  context.out << api::case_schema();
+  return kExitOk;
+}
+
+}  // namespace
+
+std::string usage() {
+  return "usage: aeroel COMMAND [ARGUMENTS]\n"
+         "\n"
+         "  run CASE.json [--out DIR] [--set PATH=VALUE ...]\n"
+         "  run --preset NAME [--out DIR] [--set PATH=VALUE ...]\n"
+         "                      validate and run a case; DIR (default out/<name>) receives\n"
+         "                      case.json, series.csv and summary.json\n"
+         "  validate CASE.json  check a case and list every violated rule\n"
+         "  presets             list the built-in cases\n"
+         "  preset NAME         print a built-in case\n"
+         "  schema              print the JSON Schema of case files\n"
+         "  --help              print this text\n"
+         "\n"
+         "--set overrides one value before validation, e.g. --set time.dt_s=0.05,\n"
+         "--set members[0].EA_N=2e4, --set integrator=trapezoidal (not JSON: a string).\n"
+         "Exit codes: 0 success, 1 output not writable, 2 invalid input, 3 solver failure,\n"
+         "130 interrupted. docs/case-format.md describes the case format.\n";
+}
+
+int run_cli(const std::vector<std::string>& args, RunContext& context) {
+  if (args.empty()) {
+    context.err << usage();
+    return kExitInvalid;
+  }
+  const std::string& command = args[0];
+  if (command == "--help" || command == "-h" || command == "help") {
+    context.out << usage();
+    return kExitOk;
+  }
+  try {
+    if (command == "run") return command_run(args, context);
+    if (command == "validate") return command_validate(args, context);
+    if (command == "presets") return command_presets(args, context);
+    if (command == "preset") return command_preset(args, context);
+    if (command == "schema") return command_schema(args, context);
+  } catch (const std::exception& e) {
+    // Solver failures are handled by the runner; what reaches here is the file system.
+    context.err << "aeroel: " << e.what() << "\n";
+    return kExitIo;
+  }
+  return usage_error(context.err, "unknown command '" + command + "'");
+}
+
+}  // namespace aeroel::server
