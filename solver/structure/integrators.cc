@@ -10,22 +10,9 @@ double masked_inf_norm(const Eigen::VectorXd& x, const Eigen::VectorXd& free) {
   return x.cwiseProduct(free).lpNorm<Eigen::Infinity>();
 }
 
-Eigen::VectorXd initial_acceleration(const BeamModel& model, const BeamState& state,
-                                     const Eigen::VectorXd& mass, const Eigen::VectorXd& free,
-                                     const Eigen::VectorXd& gravity) {
-  Eigen::VectorXd f_i;
-  internal_force(model, state.p, f_i, nullptr);
-  const Eigen::VectorXd net = applied_loads(model, state.t) + gravity - f_i;
-  Eigen::VectorXd a = Eigen::VectorXd::Zero(mass.size());
-  for (int i = 0; i < mass.size(); ++i) {
-    if (mass[i] > 0.0 && free[i] != 0.0) a[i] = net[i] / mass[i];
-  }
-  return a;
-}
-
 }  // namespace
 
-TrapezoidalIntegrator::TrapezoidalIntegrator(const BeamModel& model, NewtonOptions newton)
+IntegratorBase::IntegratorBase(const BeamModel& model, NewtonOptions newton)
     : model_(model),
       newton_(newton),
       mass_(lumped_mass(model)),
@@ -33,8 +20,14 @@ TrapezoidalIntegrator::TrapezoidalIntegrator(const BeamModel& model, NewtonOptio
       gravity_(gravity_loads(model)),
       extent_(model_extent(model)) {}
 
-void TrapezoidalIntegrator::initialize(BeamState& state) const {
-  state.a = initial_acceleration(model_, state, mass_, free_, gravity_);
+void IntegratorBase::initialize(BeamState& state) const {
+  Eigen::VectorXd f_i;
+  internal_force(model_, state.p, f_i, nullptr);
+  const Eigen::VectorXd net = applied_loads(model_, state.t) + gravity_ - f_i;
+  state.a = Eigen::VectorXd::Zero(mass_.size());
+  for (int i = 0; i < mass_.size(); ++i) {
+    if (mass_[i] > 0.0 && free_[i] != 0.0) state.a[i] = net[i] / mass_[i];
+  }
 }
 
 StepReport TrapezoidalIntegrator::step(BeamState& state, double dt) const {
@@ -64,18 +57,6 @@ StepReport TrapezoidalIntegrator::step(BeamState& state, double dt) const {
   state.t = t_next;
   ++state.step;
   return report;
-}
-
-IcecIntegrator::IcecIntegrator(const BeamModel& model, NewtonOptions newton)
-    : model_(model),
-      newton_(newton),
-      mass_(lumped_mass(model)),
-      free_(free_dofs(model)),
-      gravity_(gravity_loads(model)),
-      extent_(model_extent(model)) {}
-
-void IcecIntegrator::initialize(BeamState& state) const {
-  state.a = initial_acceleration(model_, state, mass_, free_, gravity_);
 }
 
 StepReport IcecIntegrator::step(BeamState& state, double dt) const {

@@ -21,31 +21,33 @@ namespace aeroel::structure {
 
 enum class IntegratorKind { Trapezoidal, Icec };
 
-class TrapezoidalIntegrator {
+// What both integrators take from the model once, before the first step.
+class IntegratorBase {
  public:
-  TrapezoidalIntegrator(const BeamModel& model, NewtonOptions newton);
-  // Sets the accelerations of `state` from equilibrium at its time: M a = f_e - f_i.
+  IntegratorBase(const BeamModel& model, NewtonOptions newton);
+  // Sets the accelerations of `state` from equilibrium at its time: M a = f_e - f_i on the
+  // DOFs with mass (zero on the others).
   void initialize(BeamState& state) const;
-  StepReport step(BeamState& state, double dt) const;
 
- private:
+ protected:
   const BeamModel& model_;
   NewtonOptions newton_;
-  Eigen::VectorXd mass_, free_, gravity_;
+  Eigen::VectorXd mass_;     // lumped mass diagonal
+  Eigen::VectorXd free_;     // 1 on free DOFs, 0 on supported ones
+  Eigen::VectorXd gravity_;  // weight of the lumped masses
   double extent_;
 };
 
-class IcecIntegrator {
+class TrapezoidalIntegrator : public IntegratorBase {
  public:
-  IcecIntegrator(const BeamModel& model, NewtonOptions newton);
-  void initialize(BeamState& state) const;
+  using IntegratorBase::IntegratorBase;
   StepReport step(BeamState& state, double dt) const;
+};
 
- private:
-  const BeamModel& model_;
-  NewtonOptions newton_;
-  Eigen::VectorXd mass_, free_, gravity_;
-  double extent_;
+class IcecIntegrator : public IntegratorBase {
+ public:
+  using IntegratorBase::IntegratorBase;
+  StepReport step(BeamState& state, double dt) const;
 };
 
 // One output sample of a simulation.
