@@ -2,6 +2,7 @@
 // on its tangent (A2)-(A7), and the failure report when Newton cannot converge.
 #include "solver/structure/integrators.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -49,6 +50,37 @@ TEST(Integrators, IcecNewtonConvergesQuadratically) {
     EXPECT_LT(residuals[k], 10.0 * residuals[k - 1] * residuals[k - 1]) << "iteration " << k;
   }
   EXPECT_LT(residuals.back(), 1e-9 * 80);
+}
+
+// An L-shaped frame with a shared corner node, a pinned support, springs to ground, point
+// masses, rotary inertia, gravity and a load that switches off mid-run: every assembly term
+// enters the energy balance, which ICEC must close to round-off (bound 1e-9 of max E).
+TEST(Integrators, IcecClosesEnergyBalanceOnAFrame) {
+  BeamModel model;
+  for (int i = 0; i <= 4; ++i) model.nodes.push_back(Vec2(0.25 * i, 0.0));
+  for (int i = 1; i <= 4; ++i) model.nodes.push_back(Vec2(1.0, 0.25 * i));
+  const BeamSection section{5e3, 4.0, 2.0, 0.01};
+  for (int i = 0; i < 8; ++i) model.add_element(i, i + 1, section);
+  model.supports.push_back(Support{0, true, true, false});
+  model.springs.push_back(GroundSpring{8, 50.0, 20.0, 3.0});
+  model.springs.push_back(GroundSpring{4, 0.0, 0.0, 10.0});
+  model.point_masses.push_back(PointMass{4, 1.5, 0.1});
+  model.gravity = Vec2(0.0, -9.81);
+  model.loads.push_back(NodalLoad{8, 30.0, -10.0, 5.0, 0.0, 0.35});
+  SimulationOptions options;
+  options.dt = 0.01;
+  options.t_end = 2.0;
+  double e0 = 0.0, scale = 0.0, worst = 0.0;
+  bool first = true;
+  simulate(model, rest_state(model), options, [&](const BeamSample& s) {
+    if (first) e0 = s.energy.total();
+    first = false;
+    scale = std::max(scale, s.energy.kinetic + s.energy.strain + std::abs(s.energy.gravity));
+    worst = std::max(worst, std::abs(s.energy.total() - e0 - s.state.external_work));
+  });
+  std::printf("frame: max |E - E0 - W| / max E = %.2e (max E = %.3g J)\n", worst / scale, scale);
+  EXPECT_GT(scale, 1.0);
+  EXPECT_LT(worst / scale, 1e-9);
 }
 
 TEST(Integrators, NewtonFailureNamesStepAndTime) {
