@@ -8,6 +8,9 @@ add_library(aeroel_solver
   structure/modal.cc
   structure/typical_section.cc
   signal/prony.cc
+  grid/airfoil.cc
+  grid/grid.cc
+  grid/ogrid.cc
 )
 target_include_directories(aeroel_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aeroel_solver PUBLIC Eigen3::Eigen)
