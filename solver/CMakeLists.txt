@@ -11,6 +11,8 @@ add_library(aeroel_solver
   grid/airfoil.cc
   grid/grid.cc
   grid/ogrid.cc
+  flow/pentadiagonal.cc
+  flow/euler_solver.cc
 )
 target_include_directories(aeroel_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aeroel_solver PUBLIC Eigen3::Eigen)

@@ -4,3 +4,5 @@ aeroel_test(static_solver_test verification structure/static_solver_test.cc LIBS
 aeroel_test(typical_section_test verification structure/typical_section_test.cc LIBS aeroel_solver)
 aeroel_test(integrators_test unit structure/integrators_test.cc LIBS aeroel_solver)
 aeroel_test(elastica_validation_test validation structure/elastica_validation_test.cc LIBS aeroel_solver)
+aeroel_test(pentadiagonal_test unit flow/pentadiagonal_test.cc LIBS aeroel_solver)
+aeroel_test(eigensystem_test unit flow/eigensystem_test.cc LIBS aeroel_solver)

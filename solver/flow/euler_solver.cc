@@ -1,0 +1,488 @@
+#include "solver/flow/euler_solver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "solver/flow/eigensystem.h"
+#include "solver/flow/pentadiagonal.h"
+
+namespace aeroel::flow {
+
+namespace {
+
+double sensor(double pm, double p0, double pp) {
+  return std::abs(pp - 2.0 * p0 + pm) / std::abs(pp + 2.0 * p0 + pm);
+}
+
+// Pentadiagonal row of (I + h delta Lambda - h D) for one scalar unknown, with the
+// second/fourth-difference dissipation coefficients of the faces i+1/2 (A, B) and i-1/2
+// (C, E) already multiplied by the spectral radius.
+struct Row {
+  double a, b, c, d, e;
+};
+
+inline Row adi_row(double h, double lambda_m, double lambda_p, double A, double B, double C,
+                   double E) {
+  return Row{h * E,
+             -0.5 * h * lambda_m - h * (B + C + 3.0 * E),
+             1.0 + h * (A + 3.0 * B + C + 3.0 * E),
+             0.5 * h * lambda_p - h * (A + 3.0 * B + E),
+             h * B};
+}
+
+}  // namespace
+
+EulerSolver::EulerSolver(const grid::StructuredGrid& grid, const FlowConditions& flow,
+                         const SteadySettings& settings)
+    : grid_(grid),
+      metrics_(grid::compute_metrics(grid)),
+      flow_(flow),
+      settings_(settings),
+      nj_(grid.nj),
+      nk_(grid.nk) {
+  const int n = grid.size();
+  rho_.resize(n);
+  u_.resize(n);
+  v_.resize(n);
+  p_.resize(n);
+  a_.resize(n);
+  h_.resize(n);
+  rhs_.resize(4 * n);
+  sens_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    h_[i] = settings_.dt_ref / (1.0 + std::sqrt(1.0 / metrics_.jac_inv[i]));
+  }
+}
+
+FlowState EulerSolver::freestream_state() const {
+  FlowState s;
+  s.q.resize(4 * grid_.size());
+  const Conserved q = flow_.freestream();
+  for (int i = 0; i < grid_.size(); ++i)
+    for (int c = 0; c < 4; ++c) s.q[4 * i + c] = q[c];
+  return s;
+}
+
+void EulerSolver::primitives(const FlowState& s) {
+  const double g = flow_.gamma;
+  for (int i = 0; i < grid_.size(); ++i) {
+    const double* q = &s.q[4 * i];
+    const double rho = q[0], u = q[1] / rho, v = q[2] / rho;
+    const double p = (g - 1.0) * (q[3] - 0.5 * rho * (u * u + v * v));
+    rho_[i] = rho;
+    u_[i] = u;
+    v_[i] = v;
+    p_[i] = p;
+    a_[i] = std::sqrt(g * p / rho);
+  }
+}
+
+void EulerSolver::compute_rhs(const FlowState& s) {
+  const grid::Metrics& m = metrics_;
+  const double k2 = settings_.kappa2, k4 = settings_.kappa4;
+  std::fill(rhs_.begin(), rhs_.end(), 0.0);
+  const int nj = nj_, nk = nk_;
+  std::vector<double> flux(4 * std::max(nj, nk));
+  std::vector<double> face(4 * (std::max(nj, nk) + 1));
+  std::vector<double> radius(std::max(nj, nk)), eps2(std::max(nj, nk));
+
+  // xi direction, periodic, on the interior rows.
+  for (int k = 1; k < nk - 1; ++k) {
+    for (int j = 0; j < nj; ++j) {
+      const int i = j + nj * k;
+      const double U = m.xi_x[i] * u_[i] + m.xi_y[i] * v_[i];  // U / J
+      const double* q = &s.q[4 * i];
+      flux[4 * j + 0] = q[0] * U;
+      flux[4 * j + 1] = q[1] * U + m.xi_x[i] * p_[i];
+      flux[4 * j + 2] = q[2] * U + m.xi_y[i] * p_[i];
+      flux[4 * j + 3] = (q[3] + p_[i]) * U;
+      radius[j] = std::abs(U) + a_[i] * std::hypot(m.xi_x[i], m.xi_y[i]);  // sigma / J
+      const int jm = (j + nj - 1) % nj, jp = (j + 1) % nj;
+      sens_[i] = sensor(p_[jm + nj * k], p_[i], p_[jp + nj * k]);
+    }
+    for (int j = 0; j < nj; ++j) {
+      const int jm = (j + nj - 1) % nj, jp = (j + 1) % nj;
+      eps2[j] = k2 * std::max({sens_[jm + nj * k], sens_[j + nj * k], sens_[jp + nj * k]});
+    }
+    // Dissipative flux at face j+1/2: c (eps2 dQ - eps4 d^3 Q), eq. of notes sec. 4.
+    for (int j = 0; j < nj; ++j) {
+      const int jm = (j + nj - 1) % nj, jp = (j + 1) % nj, jpp = (j + 2) % nj;
+      const double c = 0.5 * (radius[j] + radius[jp]);
+      const double e2 = std::max(eps2[j], eps2[jp]);
+      const double e4 = std::max(0.0, k4 - e2);
+      const double* q0 = &s.q[4 * (jm + nj * k)];
+      const double* q1 = &s.q[4 * (j + nj * k)];
+      const double* q2 = &s.q[4 * (jp + nj * k)];
+      const double* q3 = &s.q[4 * (jpp + nj * k)];
+      for (int l = 0; l < 4; ++l) {
+        face[4 * j + l] =
+            c * (e2 * (q2[l] - q1[l]) - e4 * (q3[l] - 3.0 * q2[l] + 3.0 * q1[l] - q0[l]));
+      }
+    }
+    for (int j = 0; j < nj; ++j) {
+      const int jm = (j + nj - 1) % nj, jp = (j + 1) % nj;
+      double* r = &rhs_[4 * (j + nj * k)];
+      for (int l = 0; l < 4; ++l) {
+        r[l] += -0.5 * (flux[4 * jp + l] - flux[4 * jm + l]) + face[4 * j + l] - face[4 * jm + l];
+      }
+    }
+  }
+
+  // eta direction, along each grid line j, faces k+1/2 for k = 0 .. nk-2.
+  for (int j = 0; j < nj; ++j) {
+    for (int k = 0; k < nk; ++k) {
+      const int i = j + nj * k;
+      const double V = m.eta_x[i] * u_[i] + m.eta_y[i] * v_[i];
+      const double* q = &s.q[4 * i];
+      flux[4 * k + 0] = q[0] * V;
+      flux[4 * k + 1] = q[1] * V + m.eta_x[i] * p_[i];
+      flux[4 * k + 2] = q[2] * V + m.eta_y[i] * p_[i];
+      flux[4 * k + 3] = (q[3] + p_[i]) * V;
+      radius[k] = std::abs(V) + a_[i] * std::hypot(m.eta_x[i], m.eta_y[i]);
+    }
+    for (int k = 1; k < nk - 1; ++k) {
+      const int i = j + nj * k;
+      sens_[i] = sensor(p_[i - nj], p_[i], p_[i + nj]);
+    }
+    sens_[j] = sens_[j + nj];
+    sens_[j + nj * (nk - 1)] = sens_[j + nj * (nk - 2)];
+    for (int k = 0; k < nk; ++k) {
+      const int km = std::max(k - 1, 0), kp = std::min(k + 1, nk - 1);
+      eps2[k] = k2 * std::max({sens_[j + nj * km], sens_[j + nj * k], sens_[j + nj * kp]});
+    }
+    for (int k = 0; k < nk - 1; ++k) {
+      const double c = 0.5 * (radius[k] + radius[k + 1]);
+      const double e2 = std::max(eps2[k], eps2[k + 1]);
+      const double e4 = std::max(0.0, k4 - e2);
+      const double* q1 = &s.q[4 * (j + nj * k)];
+      const double* q2 = &s.q[4 * (j + nj * (k + 1))];
+      for (int l = 0; l < 4; ++l) {
+        // Third difference, with linear extrapolation past the wall and the far field.
+        double d3;
+        if (k == 0) {
+          const double* q3 = &s.q[4 * (j + nj * 2)];
+          d3 = q3[l] - 2.0 * q2[l] + q1[l];
+        } else if (k == nk - 2) {
+          const double* q0 = &s.q[4 * (j + nj * (k - 1))];
+          d3 = -q2[l] + 2.0 * q1[l] - q0[l];
+        } else {
+          const double* q0 = &s.q[4 * (j + nj * (k - 1))];
+          const double* q3 = &s.q[4 * (j + nj * (k + 2))];
+          d3 = q3[l] - 3.0 * q2[l] + 3.0 * q1[l] - q0[l];
+        }
+        face[4 * k + l] = c * (e2 * (q2[l] - q1[l]) - e4 * d3);
+      }
+    }
+    for (int k = 1; k < nk - 1; ++k) {
+      double* r = &rhs_[4 * (j + nj * k)];
+      for (int l = 0; l < 4; ++l) {
+        r[l] += -0.5 * (flux[4 * (k + 1) + l] - flux[4 * (k - 1) + l]) + face[4 * k + l] -
+                face[4 * (k - 1) + l];
+      }
+    }
+  }
+}
+
+std::vector<double> EulerSolver::residual(const FlowState& state) {
+  primitives(state);
+  compute_rhs(state);
+  return rhs_;
+}
+
+void EulerSolver::sweep_xi() {
+  const grid::Metrics& m = metrics_;
+  const int nj = nj_;
+  const double f = settings_.implicit_dissipation, k2 = settings_.kappa2, k4 = settings_.kappa4;
+  PeriodicPentadiagonal solver(nj);
+  std::vector<double> a(nj), b(nj), c(nj), d(nj), e(nj), x(nj);
+  std::vector<double> lam(4 * nj), sigma(nj), e2f(nj), e4f(nj);
+  for (int k = 1; k < nk_ - 1; ++k) {
+    for (int j = 0; j < nj; ++j) {
+      const int i = j + nj * k;
+      const double J = 1.0 / m.jac_inv[i];
+      const double norm = std::hypot(m.xi_x[i], m.xi_y[i]);
+      const double U = J * (m.xi_x[i] * u_[i] + m.xi_y[i] * v_[i]);
+      const double cn = a_[i] * J * norm;
+      lam[4 * j + 0] = U;
+      lam[4 * j + 1] = U;
+      lam[4 * j + 2] = U + cn;
+      lam[4 * j + 3] = U - cn;
+      sigma[j] = std::abs(U) + cn;
+      const Eigenbasis basis{rho_[i], u_[i], v_[i], a_[i], flow_.gamma, m.xi_x[i] / norm,
+                             m.xi_y[i] / norm};
+      double y[4];
+      basis.apply_T_inv(&rhs_[4 * i], y);
+      for (int l = 0; l < 4; ++l) rhs_[4 * i + l] = y[l];
+    }
+    for (int j = 0; j < nj; ++j) {
+      const int jm = (j + nj - 1) % nj, jp = (j + 1) % nj;
+      const auto eps = [&](int jj) {
+        const int jjm = (jj + nj - 1) % nj, jjp = (jj + 1) % nj;
+        return k2 * std::max({sens_[jjm + nj * k], sens_[jj + nj * k], sens_[jjp + nj * k]});
+      };
+      (void)jm;
+      const double e2 = std::max(eps(j), eps(jp));
+      const double s = 0.5 * (sigma[j] + sigma[jp]);
+      e2f[j] = f * s * e2;
+      e4f[j] = f * s * std::max(0.0, k4 - e2);
+    }
+    for (int l = 0; l < 4; ++l) {
+      for (int j = 0; j < nj; ++j) {
+        const int jm = (j + nj - 1) % nj, jp = (j + 1) % nj;
+        const Row row = adi_row(h_[j + nj * k], lam[4 * jm + l], lam[4 * jp + l], e2f[j], e4f[j],
+                                e2f[jm], e4f[jm]);
+        a[j] = row.a;
+        b[j] = row.b;
+        c[j] = row.c;
+        d[j] = row.d;
+        e[j] = row.e;
+        x[j] = rhs_[4 * (j + nj * k) + l];
+      }
+      solver.solve(a.data(), b.data(), c.data(), d.data(), e.data(), x.data());
+      for (int j = 0; j < nj; ++j) rhs_[4 * (j + nj * k) + l] = x[j];
+    }
+    // N^-1 = T_eta^-1 T_xi between the two factors.
+    for (int j = 0; j < nj; ++j) {
+      const int i = j + nj * k;
+      const double nx = std::hypot(m.xi_x[i], m.xi_y[i]);
+      const double ne = std::hypot(m.eta_x[i], m.eta_y[i]);
+      const Eigenbasis bx{rho_[i], u_[i], v_[i], a_[i], flow_.gamma, m.xi_x[i] / nx, m.xi_y[i] / nx};
+      const Eigenbasis be{rho_[i], u_[i], v_[i], a_[i], flow_.gamma, m.eta_x[i] / ne,
+                          m.eta_y[i] / ne};
+      double y[4];
+      bx.apply_T(&rhs_[4 * i], y);
+      be.apply_T_inv(y, &rhs_[4 * i]);
+    }
+  }
+}
+
+void EulerSolver::sweep_eta() {
+  const grid::Metrics& m = metrics_;
+  const int nj = nj_, nk = nk_, n = nk - 2;
+  const double f = settings_.implicit_dissipation, k2 = settings_.kappa2, k4 = settings_.kappa4;
+  std::vector<double> a(n), b(n), c(n), d(n), e(n), x(n);
+  std::vector<double> lam(4 * nk), sigma(nk), e2f(nk), e4f(nk);
+  for (int j = 0; j < nj; ++j) {
+    for (int k = 0; k < nk; ++k) {
+      const int i = j + nj * k;
+      const double J = 1.0 / m.jac_inv[i];
+      const double norm = std::hypot(m.eta_x[i], m.eta_y[i]);
+      const double V = J * (m.eta_x[i] * u_[i] + m.eta_y[i] * v_[i]);
+      const double cn = a_[i] * J * norm;
+      lam[4 * k + 0] = V;
+      lam[4 * k + 1] = V;
+      lam[4 * k + 2] = V + cn;
+      lam[4 * k + 3] = V - cn;
+      sigma[k] = std::abs(V) + cn;
+    }
+    const auto eps = [&](int kk) {
+      const int km = std::max(kk - 1, 0), kp = std::min(kk + 1, nk - 1);
+      return k2 * std::max({sens_[j + nj * km], sens_[j + nj * kk], sens_[j + nj * kp]});
+    };
+    for (int k = 0; k < nk - 1; ++k) {
+      const double e2 = std::max(eps(k), eps(k + 1));
+      const double s = 0.5 * (sigma[k] + sigma[k + 1]);
+      e2f[k] = f * s * e2;
+      e4f[k] = f * s * std::max(0.0, k4 - e2);
+    }
+    for (int l = 0; l < 4; ++l) {
+      // Unknowns k = 1 .. nk-2; dQ = 0 on the boundary rows (explicit boundary conditions).
+      for (int r = 0; r < n; ++r) {
+        const int k = r + 1;
+        const Row row = adi_row(h_[j + nj * k], lam[4 * (k - 1) + l], lam[4 * (k + 1) + l],
+                                e2f[k], e4f[k], e2f[k - 1], e4f[k - 1]);
+        a[r] = row.a;
+        b[r] = row.b;
+        c[r] = row.c;
+        d[r] = row.d;
+        e[r] = row.e;
+        x[r] = rhs_[4 * (j + nj * k) + l];
+      }
+      solve_pentadiagonal(n, a.data(), b.data(), c.data(), d.data(), e.data(), x.data());
+      for (int r = 0; r < n; ++r) rhs_[4 * (j + nj * (r + 1)) + l] = x[r];
+    }
+    for (int k = 1; k < nk - 1; ++k) {
+      const int i = j + nj * k;
+      const double norm = std::hypot(m.eta_x[i], m.eta_y[i]);
+      const Eigenbasis be{rho_[i], u_[i], v_[i], a_[i], flow_.gamma, m.eta_x[i] / norm,
+                          m.eta_y[i] / norm};
+      double y[4];
+      be.apply_T(&rhs_[4 * i], y);
+      for (int l = 0; l < 4; ++l) rhs_[4 * i + l] = y[l];
+    }
+  }
+}
+
+void EulerSolver::apply_boundaries(FlowState& s, double cl) {
+  const grid::Metrics& m = metrics_;
+  const double g = flow_.gamma;
+  const int nj = nj_, nk = nk_;
+  // Wall, k = 0: tangency (V = 0) with the tangential contravariant velocity taken from
+  // k = 1; pressure from the normal momentum equation, grad(eta).grad(p) =
+  // -rho U grad(eta).u_xi (paper sec. II.B; the wall is fixed here); density from the
+  // freestream total enthalpy, which a steady inviscid flow keeps everywhere.
+  std::vector<double> wall_u(nj), wall_v(nj), wall_p(nj);
+  for (int j = 0; j < nj; ++j) {
+    const int jm = (j + nj - 1) % nj, jp = (j + 1) % nj;
+    const int i0 = j, i1 = j + nj;
+    const double sx = m.xi_x[i0], sy = m.xi_y[i0], ex = m.eta_x[i0], ey = m.eta_y[i0];
+    const double U = sx * u_[i1] + sy * v_[i1];
+    const double det = sx * ey - sy * ex;
+    const double u = U * ey / det, v = -U * ex / det;
+    const double u_xi = 0.5 * (u_[jp] - u_[jm]), v_xi = 0.5 * (v_[jp] - v_[jm]);
+    const double p_xi = 0.5 * (p_[jp] - p_[jm]);
+    const double p_eta =
+        (-rho_[i0] * U * (ex * u_xi + ey * v_xi) - (ex * sx + ey * sy) * p_xi) / (ex * ex + ey * ey);
+    wall_u[j] = u;
+    wall_v[j] = v;
+    // Second-order one-sided p_eta = (-3 p0 + 4 p1 - p2)/2, solved for p0.
+    wall_p[j] = (4.0 * p_[i1] - p_[i1 + nj] - 2.0 * p_eta) / 3.0;
+  }
+  const double h_total = flow_.h_total();
+  for (int j = 0; j < nj; ++j) {
+    const double u = wall_u[j], v = wall_v[j], p = wall_p[j];
+    const double rho = g / (g - 1.0) * p / (h_total - 0.5 * (u * u + v * v));
+    const Conserved q = conserved(rho, u, v, p, g);
+    for (int l = 0; l < 4; ++l) s.q[4 * j + l] = q[l];
+  }
+
+  // Far field, k = nk-1: locally one-dimensional Riemann invariants normal to the boundary
+  // with the point-vortex freestream of notes sec. 4.
+  const double mach = flow_.mach, beta = std::sqrt(std::max(1e-6, 1.0 - mach * mach));
+  const double circulation = settings_.circulation_correction ? 0.5 * mach * cl : 0.0;
+  const double s_inf = flow_.p_inf();  // p / rho^gamma of the freestream (rho_inf = 1)
+  const double two_g1 = 2.0 / (g - 1.0);
+  for (int j = 0; j < nj; ++j) {
+    const int ib = j + nj * (nk - 1), ii = j + nj * (nk - 2);
+    const double ex = m.eta_x[ib], ey = m.eta_y[ib], en = std::hypot(ex, ey);
+    const double nx = ex / en, ny = ey / en;
+    const double rx = grid_.x[ib] - 0.25, ry = grid_.y[ib];
+    const double r = std::hypot(rx, ry), theta = std::atan2(ry, rx);
+    const double sn = std::sin(theta - flow_.alpha_rad);
+    const double vortex = circulation * beta / (2.0 * std::numbers::pi * r * (1.0 - mach * mach * sn * sn));
+    const double uf = flow_.u_inf() + vortex * std::sin(theta);
+    const double vf = flow_.v_inf() - vortex * std::cos(theta);
+    const double af = std::sqrt((g - 1.0) * (h_total - 0.5 * (uf * uf + vf * vf)));
+    const double vn_f = uf * nx + vf * ny, vn_i = u_[ii] * nx + v_[ii] * ny;
+    const double r_plus = vn_i + two_g1 * a_[ii];
+    const double r_minus = vn_f - two_g1 * af;
+    const double vn = 0.5 * (r_plus + r_minus);
+    const double a = 0.25 * (g - 1.0) * (r_plus - r_minus);
+    double u, v, entropy;
+    if (vn < 0.0) {  // inflow: tangential velocity and entropy from outside
+      u = uf + (vn - vn_f) * nx;
+      v = vf + (vn - vn_f) * ny;
+      entropy = s_inf;
+    } else {
+      u = u_[ii] + (vn - vn_i) * nx;
+      v = v_[ii] + (vn - vn_i) * ny;
+      entropy = p_[ii] / std::pow(rho_[ii], g);
+    }
+    const double rho = std::pow(a * a / (g * entropy), 1.0 / (g - 1.0));
+    const double p = rho * a * a / g;
+    const Conserved q = conserved(rho, u, v, p, g);
+    for (int l = 0; l < 4; ++l) s.q[4 * ib + l] = q[l];
+  }
+}
+
+void EulerSolver::check(const FlowState& s, int iteration) const {
+  const double g = flow_.gamma;
+  for (int i = 0; i < grid_.size(); ++i) {
+    const double* q = &s.q[4 * i];
+    const double rho = q[0];
+    const double p = (g - 1.0) * (q[3] - 0.5 * (q[1] * q[1] + q[2] * q[2]) / rho);
+    if (!(rho > 0.0) || !(p > 0.0) || !std::isfinite(q[1]) || !std::isfinite(q[2])) {
+      char msg[200];
+      std::snprintf(msg, sizeof msg,
+                    "flow diverged at cell (j, k) = (%d, %d): rho = %.4g, p = %.4g", i % nj_,
+                    i / nj_, rho, p);
+      throw SolverError(iteration, iteration, msg);
+    }
+  }
+}
+
+double EulerSolver::iterate(FlowState& s, int iteration) {
+  primitives(s);
+  compute_rhs(s);
+  double sum = 0.0;
+  int count = 0;
+  for (int k = 1; k < nk_ - 1; ++k) {
+    for (int j = 0; j < nj_; ++j) {
+      const int i = j + nj_ * k;
+      const double drho_dt = rhs_[4 * i] / metrics_.jac_inv[i];
+      sum += drho_dt * drho_dt;
+      ++count;
+      for (int l = 0; l < 4; ++l) rhs_[4 * i + l] *= h_[i];
+    }
+  }
+  sweep_xi();
+  sweep_eta();
+  for (int k = 1; k < nk_ - 1; ++k) {
+    for (int j = 0; j < nj_; ++j) {
+      const int i = j + nj_ * k;
+      const double J = 1.0 / metrics_.jac_inv[i];
+      for (int l = 0; l < 4; ++l) s.q[4 * i + l] += J * rhs_[4 * i + l];
+    }
+  }
+  check(s, iteration);
+  primitives(s);
+  apply_boundaries(s, cl_);
+  cl_ = coefficients(s).cl;
+  return std::sqrt(sum / count);
+}
+
+SteadyResult EulerSolver::solve(FlowState& s, const ProgressCallback& progress) {
+  SteadyResult result;
+  primitives(s);
+  apply_boundaries(s, cl_);
+  double first = 0.0;
+  for (int it = 1; it <= settings_.max_iterations; ++it) {
+    const double res = iterate(s, it);
+    if (it == 1) first = res;
+    const AeroCoefficients c = coefficients(s);
+    result.history.push_back({it, res, c});
+    result.iterations = it;
+    result.coefficients = c;
+    result.residual_drop_orders = res > 0.0 && first > 0.0 ? std::log10(first / res) : 0.0;
+    if (result.residual_drop_orders >= settings_.residual_drop_orders) {
+      result.converged = true;
+      break;
+    }
+    if (progress && !progress(Progress{it, settings_.max_iterations, double(it)})) throw Cancelled(it);
+  }
+  return result;
+}
+
+std::vector<double> EulerSolver::surface_cp(const FlowState& s) const {
+  std::vector<double> cp(nj_);
+  const double q_inf = 0.5 * flow_.mach * flow_.mach;
+  for (int j = 0; j < nj_; ++j) {
+    const double* q = &s.q[4 * j];
+    cp[j] = (pressure({q[0], q[1], q[2], q[3]}, flow_.gamma) - flow_.p_inf()) / q_inf;
+  }
+  return cp;
+}
+
+AeroCoefficients EulerSolver::coefficients(const FlowState& s) const {
+  // Force on the body -sum p n ds over the wall panels (n outward, left of the clockwise
+  // tangent); C_m positive nose up about the moment point.
+  const std::vector<double> cp = surface_cp(s);
+  double fx = 0.0, fy = 0.0, mz = 0.0;
+  for (int j = 0; j < nj_; ++j) {
+    const int jp = (j + 1) % nj_;
+    const double dx = grid_.x[jp] - grid_.x[j], dy = grid_.y[jp] - grid_.y[j];
+    const double c = 0.5 * (cp[j] + cp[jp]);
+    const double px = c * dy, py = -c * dx;
+    fx += px;
+    fy += py;
+    const double xm = 0.5 * (grid_.x[jp] + grid_.x[j]) - settings_.moment_x;
+    const double ym = 0.5 * (grid_.y[jp] + grid_.y[j]) - settings_.moment_y;
+    mz += xm * py - ym * px;
+  }
+  const double ca = std::cos(flow_.alpha_rad), sa = std::sin(flow_.alpha_rad);
+  return AeroCoefficients{fy * ca - fx * sa, fx * ca + fy * sa, -mz};
+}
+
+}  // namespace aeroel::flow

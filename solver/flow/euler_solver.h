@@ -1,0 +1,106 @@
+// Steady Euler solver on an O-grid, ARC2D style (paper sec. II.B in a fixed frame; Pulliam,
+// AIAA J. 24(12) 1986; Pulliam & Chaussee, J. Comput. Phys. 39, 1981):
+// - residual R = -(delta_xi E^ + delta_eta F^) + D, second-order central differences of the
+//   fluxes of eq. (7) and Pulliam's nonlinear 2nd/4th-difference dissipation D (notes
+//   sec. 4) applied to Q, so a uniform flow stays uniform on any grid;
+// - the diagonal approximate factorization of eq. (16):
+//     T_xi (I + h delta_xi Lambda_xi - h D_xi) T_xi^-1 T_eta (I + h delta_eta Lambda_eta
+//     - h D_eta) T_eta^-1 dQ^ = h R,
+//   scalar pentadiagonal solves (periodic in xi across the wake of the O-grid);
+// - local time step h = dt_ref / (1 + sqrt(J)), Euler implicit (theta = 1, phi = 0 in
+//   eq. 11), which is all a steady run needs;
+// - explicit boundary conditions after each step: inviscid wall and characteristic far
+//   field with the point-vortex correction (boundary.h).
+//
+// State: FlowState, conserved (rho, rho_u, rho_v, e) per grid point, not scaled by J^-1.
+// The grid and its metrics are fixed parameters; the solver owns only scratch arrays.
+#pragma once
+
+#include <vector>
+
+#include "solver/flow/gas.h"
+#include "solver/grid/grid.h"
+#include "solver/run_control.h"
+
+namespace aeroel::flow {
+
+struct FlowState {
+  std::vector<double> q;  // 4 per point, index 4 * (j + nj * k) + component
+};
+
+struct SteadySettings {
+  double dt_ref = 5.0;       // reference time step of the local time stepping
+  double kappa2 = 0.25;      // second-difference dissipation (shocks), notes sec. 4
+  double kappa4 = 0.01;      // fourth-difference background dissipation
+  double implicit_dissipation = 2.0;  // implicit / explicit dissipation coefficients
+  int max_iterations = 5000;
+  double residual_drop_orders = 10.0;  // stop when the L2 residual fell by this much
+  bool circulation_correction = true;
+  double moment_x = 0.25, moment_y = 0.0;  // moment reference point (chords)
+};
+
+struct AeroCoefficients {
+  double cl = 0.0, cd = 0.0, cm = 0.0;
+};
+
+struct IterationRecord {
+  int iteration;
+  double residual;  // L2 norm of the density residual dQ/dt
+  AeroCoefficients coefficients;
+};
+
+struct SteadyResult {
+  int iterations = 0;
+  double residual_drop_orders = 0.0;
+  bool converged = false;
+  AeroCoefficients coefficients;
+  std::vector<IterationRecord> history;
+};
+
+class EulerSolver {
+ public:
+  EulerSolver(const grid::StructuredGrid& grid, const FlowConditions& flow,
+              const SteadySettings& settings);
+
+  // Uniform freestream with the boundary conditions applied.
+  FlowState freestream_state() const;
+
+  // One implicit step; returns the L2 density residual before the step.
+  double iterate(FlowState& state, int iteration);
+
+  // Iterates to the residual drop or the iteration cap. Throws SolverError on divergence
+  // (non-finite, negative density or pressure: iteration, cell and value).
+  SteadyResult solve(FlowState& state, const ProgressCallback& progress = {});
+
+  // The residual R (per unit J^-1) at every interior point, 4 per point; zero at the
+  // boundary rows. For freestream-preservation tests.
+  std::vector<double> residual(const FlowState& state);
+
+  AeroCoefficients coefficients(const FlowState& state) const;
+  // Surface pressure coefficient at each wall point j.
+  std::vector<double> surface_cp(const FlowState& state) const;
+
+  const grid::StructuredGrid& grid() const { return grid_; }
+  const grid::Metrics& metrics() const { return metrics_; }
+
+ private:
+  void primitives(const FlowState& state);
+  void compute_rhs(const FlowState& state);
+  void sweep_xi();
+  void sweep_eta();
+  void apply_boundaries(FlowState& state, double cl);
+  void check(const FlowState& state, int iteration) const;
+
+  const grid::StructuredGrid& grid_;
+  grid::Metrics metrics_;
+  FlowConditions flow_;
+  SteadySettings settings_;
+  int nj_, nk_;
+  // Per point: primitive variables, sound speed, pressure sensor, time step.
+  std::vector<double> rho_, u_, v_, p_, a_, h_;
+  std::vector<double> rhs_;  // 4 per point: h R, then the ADI unknowns in place
+  std::vector<double> sens_;  // pressure sensor
+  double cl_ = 0.0;
+};
+
+}  // namespace aeroel::flow
