@@ -16,22 +16,6 @@ double sensor(double pm, double p0, double pp) {
   return std::abs(pp - 2.0 * p0 + pm) / std::abs(pp + 2.0 * p0 + pm);
 }
 
-// Pentadiagonal row of (I + h delta Lambda - h D) for one scalar unknown, with the
-// second/fourth-difference dissipation coefficients of the faces i+1/2 (A, B) and i-1/2
-// (C, E) already multiplied by the spectral radius.
-struct Row {
-  double a, b, c, d, e;
-};
-
-inline Row adi_row(double h, double lambda_m, double lambda_p, double A, double B, double C,
-                   double E) {
-  return Row{h * E,
-             -0.5 * h * lambda_m - h * (B + C + 3.0 * E),
-             1.0 + h * (A + 3.0 * B + C + 3.0 * E),
-             0.5 * h * lambda_p - h * (A + 3.0 * B + E),
-             h * B};
-}
-
 }  // namespace
 
 EulerSolver::EulerSolver(const grid::StructuredGrid& grid, const FlowConditions& flow,
@@ -41,18 +25,25 @@ EulerSolver::EulerSolver(const grid::StructuredGrid& grid, const FlowConditions&
       flow_(flow),
       settings_(settings),
       nj_(grid.nj),
-      nk_(grid.nk) {
-  const int n = grid.size();
-  rho_.resize(n);
-  u_.resize(n);
-  v_.resize(n);
-  p_.resize(n);
-  a_.resize(n);
-  h_.resize(n);
+      nk_(grid.nk),
+      periodic_(grid.nj) {
+  const int n = grid.size(), line = std::max(nj_, nk_);
+  for (auto* v : {&jac_, &norm_xi_, &norm_eta_, &h_, &rho_, &u_, &v_, &p_, &a_, &uc_, &vc_,
+                  &eps_xi_, &eps_eta_}) {
+    v->resize(n);
+  }
   rhs_.resize(4 * n);
-  sens_.resize(n);
+  for (auto* v : {&flux_, &face_, &band_a_, &band_b_, &band_c_, &band_d_, &band_e_, &line_}) {
+    v->resize(4 * (line + 1));
+  }
+  radius_.resize(line);
+  sens_line_.resize(line);
+  const grid::Metrics& m = metrics_;
   for (int i = 0; i < n; ++i) {
-    h_[i] = settings_.dt_ref / (1.0 + std::sqrt(1.0 / metrics_.jac_inv[i]));
+    jac_[i] = 1.0 / m.jac_inv[i];
+    norm_xi_[i] = std::sqrt(m.xi_x[i] * m.xi_x[i] + m.xi_y[i] * m.xi_y[i]);
+    norm_eta_[i] = std::sqrt(m.eta_x[i] * m.eta_x[i] + m.eta_y[i] * m.eta_y[i]);
+    h_[i] = settings_.dt_ref / (1.0 + std::sqrt(jac_[i]));
   }
 }
 
@@ -67,6 +58,7 @@ FlowState EulerSolver::freestream_state() const {
 
 void EulerSolver::primitives(const FlowState& s) {
   const double g = flow_.gamma;
+  const grid::Metrics& m = metrics_;
   for (int i = 0; i < grid_.size(); ++i) {
     const double* q = &s.q[4 * i];
     const double rho = q[0], u = q[1] / rho, v = q[2] / rho;
@@ -76,6 +68,8 @@ void EulerSolver::primitives(const FlowState& s) {
     v_[i] = v;
     p_[i] = p;
     a_[i] = std::sqrt(g * p / rho);
+    uc_[i] = m.xi_x[i] * u + m.xi_y[i] * v;
+    vc_[i] = m.eta_x[i] * u + m.eta_y[i] * v;
   }
 }
 
@@ -84,46 +78,49 @@ void EulerSolver::compute_rhs(const FlowState& s) {
   const double k2 = settings_.kappa2, k4 = settings_.kappa4;
   std::fill(rhs_.begin(), rhs_.end(), 0.0);
   const int nj = nj_, nk = nk_;
-  std::vector<double> flux(4 * std::max(nj, nk));
-  std::vector<double> face(4 * (std::max(nj, nk) + 1));
-  std::vector<double> radius(std::max(nj, nk)), eps2(std::max(nj, nk));
+  double* flux = flux_.data();
+  double* face = face_.data();
+  double* radius = radius_.data();
+  double* sens = sens_line_.data();
 
   // xi direction, periodic, on the interior rows.
   for (int k = 1; k < nk - 1; ++k) {
+    const int row = nj * k;
     for (int j = 0; j < nj; ++j) {
-      const int i = j + nj * k;
-      const double U = m.xi_x[i] * u_[i] + m.xi_y[i] * v_[i];  // U / J
+      const int i = row + j;
+      const double U = uc_[i];
       const double* q = &s.q[4 * i];
       flux[4 * j + 0] = q[0] * U;
       flux[4 * j + 1] = q[1] * U + m.xi_x[i] * p_[i];
       flux[4 * j + 2] = q[2] * U + m.xi_y[i] * p_[i];
       flux[4 * j + 3] = (q[3] + p_[i]) * U;
-      radius[j] = std::abs(U) + a_[i] * std::hypot(m.xi_x[i], m.xi_y[i]);  // sigma / J
-      const int jm = (j + nj - 1) % nj, jp = (j + 1) % nj;
-      sens_[i] = sensor(p_[jm + nj * k], p_[i], p_[jp + nj * k]);
+      radius[j] = std::abs(U) + a_[i] * norm_xi_[i];  // sigma / J
+      const int jm = j == 0 ? nj - 1 : j - 1, jp = j == nj - 1 ? 0 : j + 1;
+      sens[j] = sensor(p_[row + jm], p_[i], p_[row + jp]);
     }
     for (int j = 0; j < nj; ++j) {
-      const int jm = (j + nj - 1) % nj, jp = (j + 1) % nj;
-      eps2[j] = k2 * std::max({sens_[jm + nj * k], sens_[j + nj * k], sens_[jp + nj * k]});
+      const int jm = j == 0 ? nj - 1 : j - 1, jp = j == nj - 1 ? 0 : j + 1;
+      eps_xi_[row + j] = k2 * std::max({sens[jm], sens[j], sens[jp]});
     }
-    // Dissipative flux at face j+1/2: c (eps2 dQ - eps4 d^3 Q), eq. of notes sec. 4.
+    // Dissipative flux at face j+1/2: c (eps2 dQ - eps4 d^3 Q), notes sec. 4.
     for (int j = 0; j < nj; ++j) {
-      const int jm = (j + nj - 1) % nj, jp = (j + 1) % nj, jpp = (j + 2) % nj;
+      const int jm = j == 0 ? nj - 1 : j - 1, jp = j == nj - 1 ? 0 : j + 1;
+      const int jpp = jp == nj - 1 ? 0 : jp + 1;
       const double c = 0.5 * (radius[j] + radius[jp]);
-      const double e2 = std::max(eps2[j], eps2[jp]);
+      const double e2 = std::max(eps_xi_[row + j], eps_xi_[row + jp]);
       const double e4 = std::max(0.0, k4 - e2);
-      const double* q0 = &s.q[4 * (jm + nj * k)];
-      const double* q1 = &s.q[4 * (j + nj * k)];
-      const double* q2 = &s.q[4 * (jp + nj * k)];
-      const double* q3 = &s.q[4 * (jpp + nj * k)];
+      const double* q0 = &s.q[4 * (row + jm)];
+      const double* q1 = &s.q[4 * (row + j)];
+      const double* q2 = &s.q[4 * (row + jp)];
+      const double* q3 = &s.q[4 * (row + jpp)];
       for (int l = 0; l < 4; ++l) {
         face[4 * j + l] =
             c * (e2 * (q2[l] - q1[l]) - e4 * (q3[l] - 3.0 * q2[l] + 3.0 * q1[l] - q0[l]));
       }
     }
     for (int j = 0; j < nj; ++j) {
-      const int jm = (j + nj - 1) % nj, jp = (j + 1) % nj;
-      double* r = &rhs_[4 * (j + nj * k)];
+      const int jm = j == 0 ? nj - 1 : j - 1, jp = j == nj - 1 ? 0 : j + 1;
+      double* r = &rhs_[4 * (row + j)];
       for (int l = 0; l < 4; ++l) {
         r[l] += -0.5 * (flux[4 * jp + l] - flux[4 * jm + l]) + face[4 * j + l] - face[4 * jm + l];
       }
@@ -134,42 +131,40 @@ void EulerSolver::compute_rhs(const FlowState& s) {
   for (int j = 0; j < nj; ++j) {
     for (int k = 0; k < nk; ++k) {
       const int i = j + nj * k;
-      const double V = m.eta_x[i] * u_[i] + m.eta_y[i] * v_[i];
+      const double V = vc_[i];
       const double* q = &s.q[4 * i];
       flux[4 * k + 0] = q[0] * V;
       flux[4 * k + 1] = q[1] * V + m.eta_x[i] * p_[i];
       flux[4 * k + 2] = q[2] * V + m.eta_y[i] * p_[i];
       flux[4 * k + 3] = (q[3] + p_[i]) * V;
-      radius[k] = std::abs(V) + a_[i] * std::hypot(m.eta_x[i], m.eta_y[i]);
+      radius[k] = std::abs(V) + a_[i] * norm_eta_[i];
     }
     for (int k = 1; k < nk - 1; ++k) {
       const int i = j + nj * k;
-      sens_[i] = sensor(p_[i - nj], p_[i], p_[i + nj]);
+      sens[k] = sensor(p_[i - nj], p_[i], p_[i + nj]);
     }
-    sens_[j] = sens_[j + nj];
-    sens_[j + nj * (nk - 1)] = sens_[j + nj * (nk - 2)];
+    sens[0] = sens[1];
+    sens[nk - 1] = sens[nk - 2];
     for (int k = 0; k < nk; ++k) {
       const int km = std::max(k - 1, 0), kp = std::min(k + 1, nk - 1);
-      eps2[k] = k2 * std::max({sens_[j + nj * km], sens_[j + nj * k], sens_[j + nj * kp]});
+      eps_eta_[j + nj * k] = k2 * std::max({sens[km], sens[k], sens[kp]});
     }
     for (int k = 0; k < nk - 1; ++k) {
       const double c = 0.5 * (radius[k] + radius[k + 1]);
-      const double e2 = std::max(eps2[k], eps2[k + 1]);
+      const double e2 = std::max(eps_eta_[j + nj * k], eps_eta_[j + nj * (k + 1)]);
       const double e4 = std::max(0.0, k4 - e2);
       const double* q1 = &s.q[4 * (j + nj * k)];
       const double* q2 = &s.q[4 * (j + nj * (k + 1))];
+      // Third difference, with linear extrapolation past the wall and the far field.
+      const double* q0 = k > 0 ? &s.q[4 * (j + nj * (k - 1))] : nullptr;
+      const double* q3 = k < nk - 2 ? &s.q[4 * (j + nj * (k + 2))] : nullptr;
       for (int l = 0; l < 4; ++l) {
-        // Third difference, with linear extrapolation past the wall and the far field.
         double d3;
         if (k == 0) {
-          const double* q3 = &s.q[4 * (j + nj * 2)];
           d3 = q3[l] - 2.0 * q2[l] + q1[l];
         } else if (k == nk - 2) {
-          const double* q0 = &s.q[4 * (j + nj * (k - 1))];
           d3 = -q2[l] + 2.0 * q1[l] - q0[l];
         } else {
-          const double* q0 = &s.q[4 * (j + nj * (k - 1))];
-          const double* q3 = &s.q[4 * (j + nj * (k + 2))];
           d3 = q3[l] - 3.0 * q2[l] + 3.0 * q1[l] - q0[l];
         }
         face[4 * k + l] = c * (e2 * (q2[l] - q1[l]) - e4 * d3);
@@ -191,68 +186,79 @@ std::vector<double> EulerSolver::residual(const FlowState& state) {
   return rhs_;
 }
 
+namespace {
+
+// Implicit dissipation of face i+1/2 multiplied by the spectral radius: (eps2, eps4) terms.
+struct FaceCoefficients {
+  double second, fourth;
+};
+
+inline FaceCoefficients implicit_face(double factor, double kappa4, double sigma0, double sigma1,
+                                      double eps0, double eps1) {
+  const double e2 = std::max(eps0, eps1);
+  const double s = 0.5 * factor * (sigma0 + sigma1);
+  return {s * e2, s * std::max(0.0, kappa4 - e2)};
+}
+
+// Fills the four bands of row `r` (4 systems) of (I + h delta Lambda - h D).
+inline void fill_row(int r, double h, const double* lam_m, const double* lam_p,
+                     FaceCoefficients plus, FaceCoefficients minus, double* a, double* b,
+                     double* c, double* d, double* e) {
+  const double A = plus.second, B = plus.fourth, C = minus.second, E = minus.fourth;
+  for (int l = 0; l < 4; ++l) {
+    const int o = 4 * r + l;
+    a[o] = h * E;
+    b[o] = -0.5 * h * lam_m[l] - h * (B + C + 3.0 * E);
+    c[o] = 1.0 + h * (A + 3.0 * B + C + 3.0 * E);
+    d[o] = 0.5 * h * lam_p[l] - h * (A + 3.0 * B + E);
+    e[o] = h * B;
+  }
+}
+
+}  // namespace
+
 void EulerSolver::sweep_xi() {
   const grid::Metrics& m = metrics_;
   const int nj = nj_;
-  const double f = settings_.implicit_dissipation, k2 = settings_.kappa2, k4 = settings_.kappa4;
-  PeriodicPentadiagonal solver(nj);
-  std::vector<double> a(nj), b(nj), c(nj), d(nj), e(nj), x(nj);
-  std::vector<double> lam(4 * nj), sigma(nj), e2f(nj), e4f(nj);
+  const double f = settings_.implicit_dissipation, k4 = settings_.kappa4;
+  double* lam = flux_.data();  // eigenvalues, 4 per point of the line
+  double* sigma = radius_.data();
   for (int k = 1; k < nk_ - 1; ++k) {
+    const int row = nj * k;
     for (int j = 0; j < nj; ++j) {
-      const int i = j + nj * k;
-      const double J = 1.0 / m.jac_inv[i];
-      const double norm = std::hypot(m.xi_x[i], m.xi_y[i]);
-      const double U = J * (m.xi_x[i] * u_[i] + m.xi_y[i] * v_[i]);
-      const double cn = a_[i] * J * norm;
+      const int i = row + j;
+      const double U = jac_[i] * uc_[i];
+      const double cn = a_[i] * jac_[i] * norm_xi_[i];
       lam[4 * j + 0] = U;
       lam[4 * j + 1] = U;
       lam[4 * j + 2] = U + cn;
       lam[4 * j + 3] = U - cn;
       sigma[j] = std::abs(U) + cn;
-      const Eigenbasis basis{rho_[i], u_[i], v_[i], a_[i], flow_.gamma, m.xi_x[i] / norm,
-                             m.xi_y[i] / norm};
-      double y[4];
-      basis.apply_T_inv(&rhs_[4 * i], y);
-      for (int l = 0; l < 4; ++l) rhs_[4 * i + l] = y[l];
+      const double inv = 1.0 / norm_xi_[i];
+      const Eigenbasis basis{rho_[i], u_[i], v_[i], a_[i], flow_.gamma, m.xi_x[i] * inv,
+                             m.xi_y[i] * inv};
+      basis.apply_T_inv(&rhs_[4 * i], &line_[4 * j]);
     }
     for (int j = 0; j < nj; ++j) {
-      const int jm = (j + nj - 1) % nj, jp = (j + 1) % nj;
-      const auto eps = [&](int jj) {
-        const int jjm = (jj + nj - 1) % nj, jjp = (jj + 1) % nj;
-        return k2 * std::max({sens_[jjm + nj * k], sens_[jj + nj * k], sens_[jjp + nj * k]});
-      };
-      (void)jm;
-      const double e2 = std::max(eps(j), eps(jp));
-      const double s = 0.5 * (sigma[j] + sigma[jp]);
-      e2f[j] = f * s * e2;
-      e4f[j] = f * s * std::max(0.0, k4 - e2);
+      const int jm = j == 0 ? nj - 1 : j - 1, jp = j == nj - 1 ? 0 : j + 1;
+      const FaceCoefficients plus =
+          implicit_face(f, k4, sigma[j], sigma[jp], eps_xi_[row + j], eps_xi_[row + jp]);
+      const FaceCoefficients minus =
+          implicit_face(f, k4, sigma[jm], sigma[j], eps_xi_[row + jm], eps_xi_[row + j]);
+      fill_row(j, h_[row + j], &lam[4 * jm], &lam[4 * jp], plus, minus, band_a_.data(),
+               band_b_.data(), band_c_.data(), band_d_.data(), band_e_.data());
     }
-    for (int l = 0; l < 4; ++l) {
-      for (int j = 0; j < nj; ++j) {
-        const int jm = (j + nj - 1) % nj, jp = (j + 1) % nj;
-        const Row row = adi_row(h_[j + nj * k], lam[4 * jm + l], lam[4 * jp + l], e2f[j], e4f[j],
-                                e2f[jm], e4f[jm]);
-        a[j] = row.a;
-        b[j] = row.b;
-        c[j] = row.c;
-        d[j] = row.d;
-        e[j] = row.e;
-        x[j] = rhs_[4 * (j + nj * k) + l];
-      }
-      solver.solve(a.data(), b.data(), c.data(), d.data(), e.data(), x.data());
-      for (int j = 0; j < nj; ++j) rhs_[4 * (j + nj * k) + l] = x[j];
-    }
+    periodic_.solve(band_a_.data(), band_b_.data(), band_c_.data(), band_d_.data(),
+                    band_e_.data(), line_.data());
     // N^-1 = T_eta^-1 T_xi between the two factors.
     for (int j = 0; j < nj; ++j) {
-      const int i = j + nj * k;
-      const double nx = std::hypot(m.xi_x[i], m.xi_y[i]);
-      const double ne = std::hypot(m.eta_x[i], m.eta_y[i]);
-      const Eigenbasis bx{rho_[i], u_[i], v_[i], a_[i], flow_.gamma, m.xi_x[i] / nx, m.xi_y[i] / nx};
-      const Eigenbasis be{rho_[i], u_[i], v_[i], a_[i], flow_.gamma, m.eta_x[i] / ne,
-                          m.eta_y[i] / ne};
+      const int i = row + j;
+      const double ix = 1.0 / norm_xi_[i], ie = 1.0 / norm_eta_[i];
+      const Eigenbasis bx{rho_[i], u_[i], v_[i], a_[i], flow_.gamma, m.xi_x[i] * ix, m.xi_y[i] * ix};
+      const Eigenbasis be{rho_[i], u_[i], v_[i], a_[i], flow_.gamma, m.eta_x[i] * ie,
+                          m.eta_y[i] * ie};
       double y[4];
-      bx.apply_T(&rhs_[4 * i], y);
+      bx.apply_T(&line_[4 * j], y);
       be.apply_T_inv(y, &rhs_[4 * i]);
     }
   }
@@ -261,56 +267,40 @@ void EulerSolver::sweep_xi() {
 void EulerSolver::sweep_eta() {
   const grid::Metrics& m = metrics_;
   const int nj = nj_, nk = nk_, n = nk - 2;
-  const double f = settings_.implicit_dissipation, k2 = settings_.kappa2, k4 = settings_.kappa4;
-  std::vector<double> a(n), b(n), c(n), d(n), e(n), x(n);
-  std::vector<double> lam(4 * nk), sigma(nk), e2f(nk), e4f(nk);
+  const double f = settings_.implicit_dissipation, k4 = settings_.kappa4;
+  double* lam = flux_.data();
+  double* sigma = radius_.data();
   for (int j = 0; j < nj; ++j) {
     for (int k = 0; k < nk; ++k) {
       const int i = j + nj * k;
-      const double J = 1.0 / m.jac_inv[i];
-      const double norm = std::hypot(m.eta_x[i], m.eta_y[i]);
-      const double V = J * (m.eta_x[i] * u_[i] + m.eta_y[i] * v_[i]);
-      const double cn = a_[i] * J * norm;
+      const double V = jac_[i] * vc_[i];
+      const double cn = a_[i] * jac_[i] * norm_eta_[i];
       lam[4 * k + 0] = V;
       lam[4 * k + 1] = V;
       lam[4 * k + 2] = V + cn;
       lam[4 * k + 3] = V - cn;
       sigma[k] = std::abs(V) + cn;
     }
-    const auto eps = [&](int kk) {
-      const int km = std::max(kk - 1, 0), kp = std::min(kk + 1, nk - 1);
-      return k2 * std::max({sens_[j + nj * km], sens_[j + nj * kk], sens_[j + nj * kp]});
-    };
-    for (int k = 0; k < nk - 1; ++k) {
-      const double e2 = std::max(eps(k), eps(k + 1));
-      const double s = 0.5 * (sigma[k] + sigma[k + 1]);
-      e2f[k] = f * s * e2;
-      e4f[k] = f * s * std::max(0.0, k4 - e2);
-    }
-    for (int l = 0; l < 4; ++l) {
-      // Unknowns k = 1 .. nk-2; dQ = 0 on the boundary rows (explicit boundary conditions).
-      for (int r = 0; r < n; ++r) {
-        const int k = r + 1;
-        const Row row = adi_row(h_[j + nj * k], lam[4 * (k - 1) + l], lam[4 * (k + 1) + l],
-                                e2f[k], e4f[k], e2f[k - 1], e4f[k - 1]);
-        a[r] = row.a;
-        b[r] = row.b;
-        c[r] = row.c;
-        d[r] = row.d;
-        e[r] = row.e;
-        x[r] = rhs_[4 * (j + nj * k) + l];
-      }
-      solve_pentadiagonal(n, a.data(), b.data(), c.data(), d.data(), e.data(), x.data());
-      for (int r = 0; r < n; ++r) rhs_[4 * (j + nj * (r + 1)) + l] = x[r];
-    }
+    // Unknowns k = 1 .. nk-2 (row r = k - 1); dQ = 0 on the boundary rows, whose values
+    // the explicit boundary conditions set.
     for (int k = 1; k < nk - 1; ++k) {
       const int i = j + nj * k;
-      const double norm = std::hypot(m.eta_x[i], m.eta_y[i]);
-      const Eigenbasis be{rho_[i], u_[i], v_[i], a_[i], flow_.gamma, m.eta_x[i] / norm,
-                          m.eta_y[i] / norm};
-      double y[4];
-      be.apply_T(&rhs_[4 * i], y);
-      for (int l = 0; l < 4; ++l) rhs_[4 * i + l] = y[l];
+      const FaceCoefficients plus =
+          implicit_face(f, k4, sigma[k], sigma[k + 1], eps_eta_[i], eps_eta_[i + nj]);
+      const FaceCoefficients minus =
+          implicit_face(f, k4, sigma[k - 1], sigma[k], eps_eta_[i - nj], eps_eta_[i]);
+      fill_row(k - 1, h_[i], &lam[4 * (k - 1)], &lam[4 * (k + 1)], plus, minus, band_a_.data(),
+               band_b_.data(), band_c_.data(), band_d_.data(), band_e_.data());
+      for (int l = 0; l < 4; ++l) line_[4 * (k - 1) + l] = rhs_[4 * i + l];
+    }
+    solve_pentadiagonal4(n, band_a_.data(), band_b_.data(), band_c_.data(), band_d_.data(),
+                         band_e_.data(), line_.data());
+    for (int k = 1; k < nk - 1; ++k) {
+      const int i = j + nj * k;
+      const double ie = 1.0 / norm_eta_[i];
+      const Eigenbasis be{rho_[i], u_[i], v_[i], a_[i], flow_.gamma, m.eta_x[i] * ie,
+                          m.eta_y[i] * ie};
+      be.apply_T(&line_[4 * (k - 1)], &rhs_[4 * i]);
     }
   }
 }
@@ -356,7 +346,7 @@ void EulerSolver::apply_boundaries(FlowState& s, double cl) {
   const double two_g1 = 2.0 / (g - 1.0);
   for (int j = 0; j < nj; ++j) {
     const int ib = j + nj * (nk - 1), ii = j + nj * (nk - 2);
-    const double ex = m.eta_x[ib], ey = m.eta_y[ib], en = std::hypot(ex, ey);
+    const double ex = m.eta_x[ib], ey = m.eta_y[ib], en = norm_eta_[ib];
     const double nx = ex / en, ny = ey / en;
     const double rx = grid_.x[ib] - 0.25, ry = grid_.y[ib];
     const double r = std::hypot(rx, ry), theta = std::atan2(ry, rx);

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "solver/flow/gas.h"
+#include "solver/flow/pentadiagonal.h"
 #include "solver/grid/grid.h"
 #include "solver/run_control.h"
 
@@ -96,10 +97,16 @@ class EulerSolver {
   FlowConditions flow_;
   SteadySettings settings_;
   int nj_, nk_;
-  // Per point: primitive variables, sound speed, pressure sensor, time step.
-  std::vector<double> rho_, u_, v_, p_, a_, h_;
+  // Fixed per point: J, |grad xi| / J, |grad eta| / J, local time step.
+  std::vector<double> jac_, norm_xi_, norm_eta_, h_;
+  // Per point, each iteration: primitive variables and sound speed; contravariant
+  // velocities U/J, V/J; second-difference coefficients eps2 in xi and eta.
+  std::vector<double> rho_, u_, v_, p_, a_, uc_, vc_, eps_xi_, eps_eta_;
   std::vector<double> rhs_;  // 4 per point: h R, then the ADI unknowns in place
-  std::vector<double> sens_;  // pressure sensor
+  // Scratch of one grid line, 4 per point (fluxes, faces, pentadiagonal bands).
+  std::vector<double> flux_, face_, band_a_, band_b_, band_c_, band_d_, band_e_, line_;
+  std::vector<double> radius_, sens_line_;
+  PeriodicPentadiagonal4 periodic_;
   double cl_ = 0.0;
 };
 
