@@ -393,7 +393,7 @@ void EulerSolver::check(const FlowState& s, int iteration) const {
   }
 }
 
-double EulerSolver::iterate(FlowState& s, int iteration) {
+double EulerSolver::iterate(FlowState& s, int iteration, double dt_factor) {
   primitives(s);
   compute_rhs(s);
   double sum = 0.0;
@@ -404,11 +404,17 @@ double EulerSolver::iterate(FlowState& s, int iteration) {
       const double drho_dt = rhs_[4 * i] / metrics_.jac_inv[i];
       sum += drho_dt * drho_dt;
       ++count;
-      for (int l = 0; l < 4; ++l) rhs_[4 * i + l] *= h_[i];
+      for (int l = 0; l < 4; ++l) rhs_[4 * i + l] *= dt_factor * h_[i];
     }
+  }
+  if (dt_factor != 1.0) {
+    for (double& h : h_) h *= dt_factor;
   }
   sweep_xi();
   sweep_eta();
+  if (dt_factor != 1.0) {
+    for (double& h : h_) h /= dt_factor;
+  }
   for (int k = 1; k < nk_ - 1; ++k) {
     for (int j = 0; j < nj_; ++j) {
       const int i = j + nj_ * k;
@@ -429,7 +435,10 @@ SteadyResult EulerSolver::solve(FlowState& s, const ProgressCallback& progress) 
   apply_boundaries(s, cl_);
   double first = 0.0;
   for (int it = 1; it <= settings_.max_iterations; ++it) {
-    const double res = iterate(s, it);
+    const double ramp = settings_.startup_iterations > 0
+                            ? std::min(1.0, 0.1 + 0.9 * (it - 1) / settings_.startup_iterations)
+                            : 1.0;
+    const double res = iterate(s, it, ramp);
     if (it == 1) first = res;
     const AeroCoefficients c = coefficients(s);
     result.history.push_back({it, res, c});

@@ -31,6 +31,7 @@ struct FlowState {
 
 struct SteadySettings {
   double dt_ref = 5.0;       // reference time step of the local time stepping
+  int startup_iterations = 50;  // dt ramps from dt_ref/10 to dt_ref over these (impulsive start)
   double kappa2 = 0.25;      // second-difference dissipation (shocks), notes sec. 4
   double kappa4 = 0.01;      // fourth-difference background dissipation
   double implicit_dissipation = 2.0;  // implicit / explicit dissipation coefficients
@@ -66,8 +67,9 @@ class EulerSolver {
   // Uniform freestream with the boundary conditions applied.
   FlowState freestream_state() const;
 
-  // One implicit step; returns the L2 density residual before the step.
-  double iterate(FlowState& state, int iteration);
+  // One implicit step with the local time step scaled by dt_factor; returns the L2 density
+  // residual before the step.
+  double iterate(FlowState& state, int iteration, double dt_factor = 1.0);
 
   // Iterates to the residual drop or the iteration cap. Throws SolverError on divergence
   // (non-finite, negative density or pressure: iteration, cell and value).

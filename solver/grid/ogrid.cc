@@ -23,7 +23,8 @@ double vinokur_delta(double b) {
   return d;
 }
 
-// Geometric growth ratio r with ds (r^n - 1)/(r - 1) = total.
+}  // namespace
+
 double growth_ratio(int n, double ds, double total) {
   double lo = 1.0 + 1e-12, hi = 10.0;
   for (int it = 0; it < 200; ++it) {
@@ -33,8 +34,6 @@ double growth_ratio(int n, double ds, double total) {
   }
   return 0.5 * (lo + hi);
 }
-
-}  // namespace
 
 std::vector<double> two_sided_stretching(int n, double ds0, double ds1) {
   std::vector<double> s(n + 1);
