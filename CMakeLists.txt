@@ -21,11 +21,17 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(PkgConfig REQUIRED)
+# The service's libraries. cpp-httplib is a compiled library in Debian: its pkg-config flags
+# carry the CPPHTTPLIB_* definitions it was built with, which change the layout of its
+# classes, so everything that includes httplib.h links PkgConfig::HTTPLIB.
+pkg_check_modules(SQLITE3 REQUIRED IMPORTED_TARGET sqlite3)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 enable_testing()
 
 add_subdirectory(solver)
 add_subdirectory(api)
+add_subdirectory(db)
 add_subdirectory(server)
 add_subdirectory(bench)
 add_subdirectory(tests)

@@ -1,12 +1,38 @@
-# The `aeroel` command line. Its pieces live in a library so that tests can link them.
+# The `aeroel` command line and the `aeroeld` daemon. Their pieces live in libraries so that
+# tests can link them; both run cases through runner.h.
 add_library(aeroel_cli
   cli.cc
   output_files.cc
   progress.cc
   run_case.cc
   run_structure.cc
+  runner.cc
 )
 target_link_libraries(aeroel_cli PUBLIC aeroel_api)
 
 add_executable(aeroel aeroel_main.cc)
 target_link_libraries(aeroel PRIVATE aeroel_cli)
+
+# The web page and the OpenAPI document are compiled in, so the binary serves what it was
+# built with.
+set(AEROEL_ASSETS web/index.html web/app.js web/style.css ../api/openapi.json)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/web/index.html AEROEL_INDEX_HTML)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/web/app.js AEROEL_APP_JS)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/web/style.css AEROEL_STYLE_CSS)
+file(READ ${PROJECT_SOURCE_DIR}/api/openapi.json AEROEL_OPENAPI_JSON)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${AEROEL_ASSETS})
+configure_file(web_assets.cc.in ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cc @ONLY)
+
+add_library(aeroel_service
+  case_workers.cc
+  event_hub.cc
+  http_api.cc
+  metrics.cc
+  series_rows.cc
+  service_config.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cc
+)
+target_link_libraries(aeroel_service PUBLIC aeroel_cli aeroel_db PkgConfig::HTTPLIB)
+
+add_executable(aeroeld aeroeld_main.cc)
+target_link_libraries(aeroeld PRIVATE aeroel_service)

@@ -1,22 +1,85 @@
 #include "server/run_case.h"
 
-#include <type_traits>
+#include <cstdio>
+#include <optional>
+#include <string>
 
-#include "server/run_structure.h"
+#include "api/json_text.h"
+#include "server/output_files.h"
+#include "server/progress.h"
+#include "server/runner.h"
 
 namespace aeroel::server {
 
+namespace {
+
+std::string format_g(double x, const char* format = "%.6g") {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, format, x);
+  return buffer;
+}
+
+// The command line's sink: case.json, series.csv (streamed), progress on stderr.
+class DirectorySink : public RunSink {
+ public:
+  DirectorySink(const std::filesystem::path& dir, RunContext& context)
+      : dir_(dir), context_(context), progress_(context.err, context.err_is_terminal) {}
+
+  void begin(const api::Json& filled, const std::string& header) override {
+    // Clears what a previous run into the same directory left, so that a stale summary can
+    // never be read as this run's.
+    std::filesystem::create_directories(dir_);
+    std::filesystem::remove(dir_ / "summary.json");
+    write_file_atomically(dir_ / "case.json", api::pretty_json(filled));
+    series_.emplace(dir_ / "series.csv");
+    series_->append(header);
+  }
+  void sample(long, double, const std::string& row) override { series_->append(row); }
+  bool progress(const Progress& p) override {
+    progress_.report(p);
+    return !(context_.stop_requested && context_.stop_requested());
+  }
+
+  void end(const api::Json& summary) {
+    progress_.finish();
+    if (series_) series_->close();
+    write_file_atomically(dir_ / "summary.json", api::pretty_json(summary));
+  }
+
+ private:
+  std::filesystem::path dir_;
+  RunContext& context_;
+  ProgressReporter progress_;
+  std::optional<StreamedFile> series_;
+};
+
+void print_headline(std::ostream& out, const std::filesystem::path& dir, const api::Json& s) {
+  const api::Json& rel = s["energy"]["max_rel_error"];
+  out << "results in " << dir.string() << ": case.json, summary.json, series.csv\n"
+      << "steps " << s["steps"].get<long>() << ", wall time "
+      << format_g(s["wall_time_s"].get<double>(), "%.3g") << " s, max relative energy error "
+      << (rel.is_number() ? format_g(rel.get<double>(), "%.3g") : std::string("n/a")) << "\n";
+}
+
+}  // namespace
+
 int run_case(const api::Case& c, const std::filesystem::path& dir, RunContext& context) {
-  return std::visit(
-      [&](const auto& body) -> int {
-        using Body = std::decay_t<decltype(body)>;
-        if constexpr (std::is_same_v<Body, api::StructureCase>) {
-          return run_structure(body, dir, context);
-        } else {
-          static_assert(sizeof(Body) == 0, "run_case: a case kind has no runner");
-        }
-      },
-      c.body);
+  DirectorySink sink(dir, context);
+  const RunOutcome outcome = run(c, sink);
+  sink.end(outcome.summary);
+  switch (outcome.status) {
+    case RunStatus::Failed:
+      context.err << outcome.error << "\npartial results in " << dir.string() << "\n";
+      return kExitSolver;
+    case RunStatus::Cancelled:
+      context.err << "cancelled after step " << outcome.steps << "; partial results in "
+                  << dir.string() << "\n";
+      return kExitCancelled;
+    case RunStatus::Succeeded:
+      break;
+  }
+  print_headline(context.out, dir, outcome.summary);
+  return kExitOk;
 }
 
 }  // namespace aeroel::server

@@ -1,13 +1,12 @@
+// The runner of "structure" cases: structure::simulate, its samples turned into series rows
+// and a summary by api::StructureResults.
 #pragma once
 
-#include <filesystem>
-
 #include "api/structure_case.h"
-#include "server/run_case.h"
+#include "server/runner.h"
 
 namespace aeroel::server {
 
-int run_structure(const api::StructureCase& c, const std::filesystem::path& dir,
-                  RunContext& context);
+RunOutcome run_structure(const api::StructureCase& c, RunSink& sink);
 
 }  // namespace aeroel::server

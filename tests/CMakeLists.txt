@@ -11,4 +11,5 @@ endfunction()
 
 add_subdirectory(solver)
 add_subdirectory(api)
+add_subdirectory(db)
 add_subdirectory(server)

@@ -1,0 +1,51 @@
+#include "db/migrations.h"
+
+namespace aeroel::db {
+
+namespace {
+
+// Times are milliseconds since the Unix epoch (UTC). A case's samples are the rows of its
+// series, keyed by output step; `row` is the text the server stores (a CSV line today) and
+// `series_header` on the case names its columns.
+constexpr std::string_view kMigrations[] = {
+    // 1: cases, samples, files.
+    R"sql(
+CREATE TABLE cases (
+  id INTEGER PRIMARY KEY AUTOINCREMENT,
+  name TEXT NOT NULL,
+  kind TEXT NOT NULL,
+  status TEXT NOT NULL CHECK (status IN ('queued', 'running', 'succeeded', 'failed', 'cancelled')),
+  case_json TEXT NOT NULL,
+  progress REAL NOT NULL DEFAULT 0,
+  created_ms INTEGER NOT NULL,
+  started_ms INTEGER,
+  finished_ms INTEGER,
+  error TEXT,
+  summary_json TEXT,
+  series_header TEXT,
+  attempts INTEGER NOT NULL DEFAULT 0,
+  cancel_requested INTEGER NOT NULL DEFAULT 0
+);
+CREATE INDEX cases_by_status ON cases (status, id);
+CREATE TABLE samples (
+  case_id INTEGER NOT NULL REFERENCES cases (id) ON DELETE CASCADE,
+  step INTEGER NOT NULL,
+  t REAL NOT NULL,
+  row TEXT NOT NULL,
+  PRIMARY KEY (case_id, step)
+) WITHOUT ROWID;
+CREATE TABLE files (
+  case_id INTEGER NOT NULL REFERENCES cases (id) ON DELETE CASCADE,
+  name TEXT NOT NULL,
+  content_type TEXT NOT NULL,
+  body BLOB NOT NULL,
+  PRIMARY KEY (case_id, name)
+) WITHOUT ROWID;
+)sql",
+};
+
+}  // namespace
+
+std::span<const std::string_view> migrations() { return kMigrations; }
+
+}  // namespace aeroel::db

@@ -1,0 +1,462 @@
+#include "db/store.h"
+
+#include <sqlite3.h>
+
+#include <chrono>
+#include <unordered_map>
+
+#include "db/migrations.h"
+
+namespace aeroel::db {
+
+namespace {
+
+constexpr int kBusyTimeoutMs = 10000;
+
+std::atomic<std::uint64_t> next_serial{1};
+
+// Connections of this thread, by store serial. Serials are never reused, so an entry of a
+// destroyed store is never looked up again (its connection was closed by the store).
+thread_local std::unordered_map<std::uint64_t, sqlite3*> thread_connections;
+
+[[noreturn]] void fail(sqlite3* db, const std::string& what) {
+  throw StoreError(what + ": " + (db ? sqlite3_errmsg(db) : "out of memory"));
+}
+
+void exec(sqlite3* db, const char* sql) {
+  char* message = nullptr;
+  if (sqlite3_exec(db, sql, nullptr, nullptr, &message) != SQLITE_OK) {
+    const std::string text = message ? message : sqlite3_errmsg(db);
+    sqlite3_free(message);
+    throw StoreError(std::string("sqlite: ") + text + " in: " + sql);
+  }
+}
+
+// A prepared statement with positional binds (1-based, in call order).
+class Statement {
+ public:
+  Statement(sqlite3* db, const char* sql) : db_(db) {
+    if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK) fail(db, "prepare");
+  }
+  ~Statement() { sqlite3_finalize(stmt_); }
+  Statement(const Statement&) = delete;
+  Statement& operator=(const Statement&) = delete;
+
+  Statement& bind(std::int64_t v) {
+    check(sqlite3_bind_int64(stmt_, ++index_, v));
+    return *this;
+  }
+  Statement& bind(double v) {
+    check(sqlite3_bind_double(stmt_, ++index_, v));
+    return *this;
+  }
+  Statement& bind(const std::string& v) {
+    check(sqlite3_bind_text(stmt_, ++index_, v.data(), static_cast<int>(v.size()),
+                            SQLITE_TRANSIENT));
+    return *this;
+  }
+  Statement& bind_blob(const std::string& v) {
+    check(sqlite3_bind_blob(stmt_, ++index_, v.data(), static_cast<int>(v.size()),
+                            SQLITE_TRANSIENT));
+    return *this;
+  }
+  Statement& bind(const std::optional<std::string>& v) {
+    if (v) return bind(*v);
+    check(sqlite3_bind_null(stmt_, ++index_));
+    return *this;
+  }
+  Statement& bind(const std::optional<std::int64_t>& v) {
+    if (v) return bind(*v);
+    check(sqlite3_bind_null(stmt_, ++index_));
+    return *this;
+  }
+
+  // True while there is a row.
+  bool step() {
+    const int rc = sqlite3_step(stmt_);
+    if (rc == SQLITE_ROW) return true;
+    if (rc == SQLITE_DONE) return false;
+    fail(db_, "step");
+  }
+  void run() {
+    while (step()) {
+    }
+  }
+  void reset() {
+    sqlite3_reset(stmt_);
+    sqlite3_clear_bindings(stmt_);
+    index_ = 0;
+  }
+
+  std::int64_t integer(int column) const { return sqlite3_column_int64(stmt_, column); }
+  double real(int column) const { return sqlite3_column_double(stmt_, column); }
+  bool is_null(int column) const { return sqlite3_column_type(stmt_, column) == SQLITE_NULL; }
+  std::string text(int column) const {
+    const auto* p = static_cast<const char*>(sqlite3_column_blob(stmt_, column));
+    return p ? std::string(p, static_cast<std::size_t>(sqlite3_column_bytes(stmt_, column)))
+             : std::string();
+  }
+  std::optional<std::string> optional_text(int column) const {
+    if (is_null(column)) return std::nullopt;
+    return text(column);
+  }
+  std::optional<std::int64_t> optional_integer(int column) const {
+    if (is_null(column)) return std::nullopt;
+    return integer(column);
+  }
+
+ private:
+  void check(int rc) {
+    if (rc != SQLITE_OK) fail(db_, "bind");
+  }
+
+  sqlite3* db_;
+  sqlite3_stmt* stmt_ = nullptr;
+  int index_ = 0;
+};
+
+// BEGIN IMMEDIATE ... COMMIT, rolled back if not committed.
+class WriteTransaction {
+ public:
+  explicit WriteTransaction(sqlite3* db) : db_(db) { exec(db_, "BEGIN IMMEDIATE"); }
+  ~WriteTransaction() {
+    if (!done_) sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+  }
+  void commit() {
+    exec(db_, "COMMIT");
+    done_ = true;
+  }
+
+ private:
+  sqlite3* db_;
+  bool done_ = false;
+};
+
+constexpr const char* kCaseColumns =
+    "id, name, kind, status, case_json, progress, created_ms, started_ms, finished_ms, error, "
+    "summary_json, series_header, attempts, cancel_requested";
+
+CaseRecord read_case(const Statement& s) {
+  CaseRecord r;
+  r.id = s.integer(0);
+  r.name = s.text(1);
+  r.kind = s.text(2);
+  r.status = s.text(3);
+  r.case_json = s.text(4);
+  r.progress = s.real(5);
+  r.created_ms = s.integer(6);
+  r.started_ms = s.optional_integer(7);
+  r.finished_ms = s.optional_integer(8);
+  r.error = s.optional_text(9);
+  r.summary_json = s.optional_text(10);
+  r.series_header = s.optional_text(11);
+  r.attempts = static_cast<int>(s.integer(12));
+  r.cancel_requested = s.integer(13) != 0;
+  return r;
+}
+
+void configure(sqlite3* db) {
+  sqlite3_busy_timeout(db, kBusyTimeoutMs);
+  exec(db, "PRAGMA journal_mode = WAL");
+  exec(db, "PRAGMA synchronous = NORMAL");
+  exec(db, "PRAGMA foreign_keys = ON");
+}
+
+int user_version(sqlite3* db) {
+  Statement s(db, "PRAGMA user_version");
+  return s.step() ? static_cast<int>(s.integer(0)) : 0;
+}
+
+void migrate(sqlite3* db) {
+  WriteTransaction tx(db);
+  const int current = user_version(db);
+  const auto all = migrations();
+  if (current > static_cast<int>(all.size())) {
+    throw StoreError("database schema version " + std::to_string(current) +
+                     " is newer than this program's " + std::to_string(all.size()));
+  }
+  for (std::size_t n = static_cast<std::size_t>(current); n < all.size(); ++n) {
+    exec(db, std::string(all[n]).c_str());
+    exec(db, ("PRAGMA user_version = " + std::to_string(n + 1)).c_str());
+  }
+  tx.commit();
+}
+
+}  // namespace
+
+std::int64_t now_ms() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+bool is_finished(const std::string& status) {
+  return status == "succeeded" || status == "failed" || status == "cancelled";
+}
+
+Store::Store(const std::filesystem::path& path) : path_(path), serial_(next_serial++) {
+  if (path_.has_parent_path()) std::filesystem::create_directories(path_.parent_path());
+  migrate(connection());
+}
+
+Store::~Store() {
+  std::lock_guard lock(mutex_);
+  // The last connection to close checkpoints the WAL into the database file.
+  for (sqlite3* db : opened_) sqlite3_close_v2(db);
+  thread_connections.erase(serial_);
+}
+
+sqlite3* Store::connection() {
+  const auto found = thread_connections.find(serial_);
+  if (found != thread_connections.end()) return found->second;
+  sqlite3* db = nullptr;
+  const int rc = sqlite3_open_v2(path_.c_str(), &db,
+                                 SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE |
+                                     SQLITE_OPEN_NOMUTEX,
+                                 nullptr);
+  if (rc != SQLITE_OK) {
+    const std::string message = db ? sqlite3_errmsg(db) : "out of memory";
+    sqlite3_close_v2(db);
+    throw StoreError("cannot open " + path_.string() + ": " + message);
+  }
+  try {
+    configure(db);
+  } catch (...) {
+    sqlite3_close_v2(db);
+    throw;
+  }
+  {
+    std::lock_guard lock(mutex_);
+    opened_.push_back(db);
+  }
+  thread_connections[serial_] = db;
+  return db;
+}
+
+int Store::schema_version() { return user_version(connection()); }
+
+CaseRecord Store::insert_case(const NewCase& c) {
+  Statement s(connection(), (std::string("INSERT INTO cases (name, kind, status, case_json, "
+                                         "created_ms) VALUES (?, ?, 'queued', ?, ?) RETURNING ") +
+                             kCaseColumns)
+                                .c_str());
+  s.bind(c.name).bind(c.kind).bind(c.case_json).bind(now_ms());
+  if (!s.step()) throw StoreError("insert returned no row");
+  CaseRecord r = read_case(s);
+  s.run();
+  return r;
+}
+
+std::optional<CaseRecord> Store::get_case(std::int64_t id) {
+  Statement s(connection(),
+              (std::string("SELECT ") + kCaseColumns + " FROM cases WHERE id = ?").c_str());
+  s.bind(id);
+  if (!s.step()) return std::nullopt;
+  return read_case(s);
+}
+
+std::vector<CaseRecord> Store::list_cases(const std::optional<std::string>& status, int limit,
+                                          std::optional<std::int64_t> before_id) {
+  Statement s(connection(), (std::string("SELECT ") + kCaseColumns +
+                             " FROM cases WHERE (?1 IS NULL OR status = ?1)"
+                             " AND (?2 IS NULL OR id < ?2) ORDER BY id DESC LIMIT ?3")
+                                .c_str());
+  s.bind(status).bind(before_id).bind(static_cast<std::int64_t>(limit));
+  std::vector<CaseRecord> list;
+  while (s.step()) list.push_back(read_case(s));
+  return list;
+}
+
+std::map<std::string, long> Store::count_by_status() {
+  std::map<std::string, long> counts;
+  for (const char* status : {"queued", "running", "succeeded", "failed", "cancelled"}) {
+    counts[status] = 0;
+  }
+  Statement s(connection(), "SELECT status, COUNT(*) FROM cases GROUP BY status");
+  while (s.step()) counts[s.text(0)] = static_cast<long>(s.integer(1));
+  return counts;
+}
+
+long Store::count_with_status(const std::string& status) {
+  Statement s(connection(), "SELECT COUNT(*) FROM cases WHERE status = ?");
+  s.bind(status);
+  return s.step() ? static_cast<long>(s.integer(0)) : 0;
+}
+
+std::optional<CaseRecord> Store::claim_next() {
+  sqlite3* db = connection();
+  WriteTransaction tx(db);
+  Statement s(db, (std::string("UPDATE cases SET status = 'running', started_ms = ?, "
+                               "progress = 0, attempts = attempts + 1 "
+                               "WHERE id = (SELECT id FROM cases WHERE status = 'queued' "
+                               "ORDER BY id LIMIT 1) RETURNING ") +
+                   kCaseColumns)
+                      .c_str());
+  s.bind(now_ms());
+  std::optional<CaseRecord> claimed;
+  if (s.step()) claimed = read_case(s);
+  s.run();
+  s.reset();
+  tx.commit();
+  return claimed;
+}
+
+bool Store::cancel_queued(std::int64_t id) {
+  sqlite3* db = connection();
+  Statement s(db,
+              "UPDATE cases SET status = 'cancelled', finished_ms = ?, cancel_requested = 1 "
+              "WHERE id = ? AND status = 'queued'");
+  s.bind(now_ms()).bind(id).run();
+  return sqlite3_changes(db) > 0;
+}
+
+bool Store::request_cancel(std::int64_t id) {
+  sqlite3* db = connection();
+  Statement s(db, "UPDATE cases SET cancel_requested = 1 WHERE id = ? AND status = 'running'");
+  s.bind(id).run();
+  return sqlite3_changes(db) > 0;
+}
+
+bool Store::cancel_requested(std::int64_t id) {
+  Statement s(connection(), "SELECT cancel_requested FROM cases WHERE id = ?");
+  s.bind(id);
+  return s.step() && s.integer(0) != 0;
+}
+
+void Store::requeue(std::int64_t id) {
+  sqlite3* db = connection();
+  WriteTransaction tx(db);
+  Statement(db, "DELETE FROM samples WHERE case_id = ?").bind(id).run();
+  Statement(db, "DELETE FROM files WHERE case_id = ?").bind(id).run();
+  Statement(db,
+            "UPDATE cases SET status = 'queued', progress = 0, started_ms = NULL, "
+            "series_header = NULL WHERE id = ? AND status = 'running'")
+      .bind(id)
+      .run();
+  tx.commit();
+}
+
+int Store::requeue_running() {
+  sqlite3* db = connection();
+  WriteTransaction tx(db);
+  Statement(db,
+            "DELETE FROM samples WHERE case_id IN (SELECT id FROM cases WHERE status = "
+            "'running')")
+      .run();
+  Statement(db,
+            "DELETE FROM files WHERE case_id IN (SELECT id FROM cases WHERE status = "
+            "'running')")
+      .run();
+  // A case whose cancellation was asked for before the crash ends cancelled, not re-run.
+  Statement(db,
+            "UPDATE cases SET status = 'cancelled', finished_ms = ? "
+            "WHERE status = 'running' AND cancel_requested = 1")
+      .bind(now_ms())
+      .run();
+  Statement(db,
+            "UPDATE cases SET status = 'queued', progress = 0, started_ms = NULL, "
+            "series_header = NULL WHERE status = 'running'")
+      .run();
+  const int requeued = sqlite3_changes(db);
+  tx.commit();
+  return requeued;
+}
+
+void Store::finish_case(std::int64_t id, const std::string& status,
+                        const std::optional<std::string>& summary_json,
+                        const std::optional<std::string>& error) {
+  Statement s(connection(),
+              "UPDATE cases SET status = ?, finished_ms = ?, summary_json = ?, error = ?, "
+              "progress = CASE WHEN ? = 'succeeded' THEN 1 ELSE progress END "
+              "WHERE id = ? AND status = 'running'");
+  s.bind(status).bind(now_ms()).bind(summary_json).bind(error).bind(status).bind(id).run();
+}
+
+bool Store::purge(std::int64_t id) {
+  sqlite3* db = connection();
+  WriteTransaction tx(db);
+  Statement s(db,
+              "DELETE FROM cases WHERE id = ? AND status IN ('succeeded', 'failed', "
+              "'cancelled')");
+  s.bind(id).run();
+  const bool deleted = sqlite3_changes(db) > 0;
+  if (deleted) {
+    // Foreign keys cascade, but say it: no orphan rows whatever the pragma.
+    Statement(db, "DELETE FROM samples WHERE case_id = ?").bind(id).run();
+    Statement(db, "DELETE FROM files WHERE case_id = ?").bind(id).run();
+  }
+  tx.commit();
+  return deleted;
+}
+
+void Store::set_series_header(std::int64_t id, const std::string& header) {
+  Statement(connection(), "UPDATE cases SET series_header = ? WHERE id = ?")
+      .bind(header)
+      .bind(id)
+      .run();
+}
+
+void Store::append_samples(std::int64_t id, const std::vector<SampleRow>& rows,
+                           double progress) {
+  sqlite3* db = connection();
+  WriteTransaction tx(db);
+  Statement insert(db, "INSERT OR REPLACE INTO samples (case_id, step, t, row) VALUES (?, ?, ?, ?)");
+  for (const SampleRow& r : rows) {
+    insert.bind(id).bind(r.step).bind(r.t).bind(r.row).run();
+    insert.reset();
+  }
+  Statement(db, "UPDATE cases SET progress = ? WHERE id = ?").bind(progress).bind(id).run();
+  tx.commit();
+}
+
+std::vector<SampleRow> Store::samples(std::int64_t id, std::int64_t after_step, int limit) {
+  Statement s(connection(),
+              "SELECT step, t, row FROM samples WHERE case_id = ? AND step > ? "
+              "ORDER BY step LIMIT ?");
+  s.bind(id).bind(after_step).bind(static_cast<std::int64_t>(limit));
+  std::vector<SampleRow> rows;
+  while (s.step()) rows.push_back({s.integer(0), s.real(1), s.text(2)});
+  return rows;
+}
+
+long Store::sample_count(std::int64_t id) {
+  Statement s(connection(), "SELECT COUNT(*) FROM samples WHERE case_id = ?");
+  s.bind(id);
+  return s.step() ? static_cast<long>(s.integer(0)) : 0;
+}
+
+void Store::put_file(std::int64_t id, const FileRecord& file) {
+  Statement s(connection(),
+              "INSERT OR REPLACE INTO files (case_id, name, content_type, body) "
+              "VALUES (?, ?, ?, ?)");
+  s.bind(id).bind(file.name).bind(file.content_type).bind_blob(file.body).run();
+}
+
+std::optional<FileRecord> Store::file(std::int64_t id, const std::string& name) {
+  Statement s(connection(),
+              "SELECT name, content_type, body FROM files WHERE case_id = ? AND name = ?");
+  s.bind(id).bind(name);
+  if (!s.step()) return std::nullopt;
+  return FileRecord{s.text(0), s.text(1), s.text(2)};
+}
+
+std::vector<std::string> Store::file_names(std::int64_t id) {
+  Statement s(connection(), "SELECT name FROM files WHERE case_id = ? ORDER BY name");
+  s.bind(id);
+  std::vector<std::string> names;
+  while (s.step()) names.push_back(s.text(0));
+  return names;
+}
+
+bool Store::writable() {
+  try {
+    sqlite3* db = connection();
+    exec(db, "BEGIN IMMEDIATE");
+    exec(db, "ROLLBACK");
+    return true;
+  } catch (const StoreError&) {
+    return false;
+  }
+}
+
+}  // namespace aeroel::db

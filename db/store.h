@@ -1,0 +1,135 @@
+// The persistent job queue and results of the service, in one SQLite file.
+//
+// WAL mode with synchronous=NORMAL (a crash loses at most the last transactions, never
+// corrupts), a busy_timeout so concurrent writers wait instead of failing, and one
+// connection per thread, opened on first use. Writers take the lock up front (BEGIN
+// IMMEDIATE), so busy_timeout applies; a deferred BEGIN that reads and then writes would get
+// SQLITE_BUSY at once.
+//
+// A case goes queued -> running -> succeeded | failed | cancelled; claim_next() moves the
+// oldest queued case to running in one statement, so two workers never take the same case.
+// requeue_running() at start-up puts back what a crash left running, without its samples.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+struct sqlite3;
+
+namespace aeroel::db {
+
+class StoreError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct NewCase {
+  std::string name;
+  std::string kind;
+  std::string case_json;
+};
+
+struct CaseRecord {
+  std::int64_t id = 0;
+  std::string name;
+  std::string kind;
+  std::string status;
+  std::string case_json;
+  double progress = 0.0;  // 0..1
+  std::int64_t created_ms = 0;
+  std::optional<std::int64_t> started_ms;
+  std::optional<std::int64_t> finished_ms;
+  std::optional<std::string> error;
+  std::optional<std::string> summary_json;
+  std::optional<std::string> series_header;
+  int attempts = 0;  // times a worker took it
+  bool cancel_requested = false;
+};
+
+struct SampleRow {
+  std::int64_t step = 0;
+  double t = 0.0;
+  std::string row;
+};
+
+struct FileRecord {
+  std::string name;
+  std::string content_type;
+  std::string body;
+};
+
+// Milliseconds since the Unix epoch, now.
+std::int64_t now_ms();
+
+bool is_finished(const std::string& status);
+
+class Store {
+ public:
+  // Opens (creating it and its directory if needed) and migrates. Throws StoreError.
+  explicit Store(const std::filesystem::path& path);
+  ~Store();
+  Store(const Store&) = delete;
+  Store& operator=(const Store&) = delete;
+
+  const std::filesystem::path& path() const { return path_; }
+  int schema_version();
+
+  // The new case, queued, as stored (before any worker can have claimed it).
+  CaseRecord insert_case(const NewCase& c);
+  std::optional<CaseRecord> get_case(std::int64_t id);
+  // Newest first; ids below `before_id` when given.
+  std::vector<CaseRecord> list_cases(const std::optional<std::string>& status, int limit,
+                                     std::optional<std::int64_t> before_id);
+  std::map<std::string, long> count_by_status();
+  long count_with_status(const std::string& status);
+
+  // The oldest queued case, now running; nullopt when none is queued.
+  std::optional<CaseRecord> claim_next();
+  // queued -> cancelled; false if the case was not queued.
+  bool cancel_queued(std::int64_t id);
+  // Marks a running case for cancellation; false if it was not running.
+  bool request_cancel(std::int64_t id);
+  bool cancel_requested(std::int64_t id);
+  // running -> queued, its samples and files removed (shutdown, crash recovery).
+  void requeue(std::int64_t id);
+  // Every running case back to queued; the number re-queued. For start-up only.
+  int requeue_running();
+  // running -> a finished status, with the summary (JSON text) and the error, if any.
+  void finish_case(std::int64_t id, const std::string& status,
+                   const std::optional<std::string>& summary_json,
+                   const std::optional<std::string>& error);
+  // Deletes a finished case, its samples and files; false if it is not finished or absent.
+  bool purge(std::int64_t id);
+
+  void set_series_header(std::int64_t id, const std::string& header);
+  // One transaction: the rows (a re-sent step replaces the old row) and the progress.
+  void append_samples(std::int64_t id, const std::vector<SampleRow>& rows, double progress);
+  // Steps greater than `after_step`, in order, at most `limit`.
+  std::vector<SampleRow> samples(std::int64_t id, std::int64_t after_step, int limit);
+  long sample_count(std::int64_t id);
+
+  void put_file(std::int64_t id, const FileRecord& file);
+  std::optional<FileRecord> file(std::int64_t id, const std::string& name);
+  std::vector<std::string> file_names(std::int64_t id);
+
+  // Readiness: the database takes a write lock and releases it.
+  bool writable();
+
+ private:
+  sqlite3* connection();
+
+  std::filesystem::path path_;
+  std::uint64_t serial_;  // identifies this store in the per-thread connection tables
+  std::mutex mutex_;
+  std::vector<sqlite3*> opened_;  // every connection, closed by the destructor
+};
+
+}  // namespace aeroel::db

@@ -1,0 +1,114 @@
+// aeroeld: the aeroel service. Opens the store (re-queueing what a crash left running),
+// starts the workers and serves the API until SIGTERM or SIGINT; then it stops accepting,
+// puts the running cases back to queued, closes the database and exits 0.
+#include <pthread.h>
+#include <signal.h>
+
+#include <cstdlib>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <httplib.h>
+
+#include "db/store.h"
+#include "server/case_workers.h"
+#include "server/event_hub.h"
+#include "server/http_api.h"
+#include "server/metrics.h"
+#include "server/service_config.h"
+
+namespace {
+
+using namespace aeroel::server;
+
+std::optional<std::string> environment(const char* name) {
+  const char* value = std::getenv(name);
+  if (!value) return std::nullopt;
+  return std::string(value);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ServiceConfig config;
+  bool help = false;
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  if (const auto error = parse_service_config(args, environment, config, help)) {
+    std::cerr << "aeroeld: " << *error << "\n\n" << service_usage();
+    return 2;
+  }
+  if (help) {
+    std::cout << service_usage();
+    return 0;
+  }
+
+  // Signals go to one thread that waits for them: blocked here, before any thread starts, so
+  // every thread inherits the mask and none is interrupted mid-step.
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGTERM);
+  sigaddset(&stop_signals, SIGINT);
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+  // A client that hangs up mid-response must not kill the daemon.
+  signal(SIGPIPE, SIG_IGN);
+
+  try {
+    aeroel::db::Store store(config.db_path);
+    const int requeued = store.requeue_running();
+    if (requeued > 0) {
+      std::cerr << "aeroeld: re-queued " << requeued
+                << " case(s) left running by an earlier process\n";
+    }
+    EventHub hub;
+    Metrics metrics;
+    CaseWorkers workers(store, hub, metrics, config.workers);
+
+    httplib::Server server;
+    const int threads = config.http_threads;
+    server.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
+    server.set_keep_alive_timeout(5);
+    server.set_read_timeout(30);
+    server.set_write_timeout(30);
+    Service service{config, store, hub, metrics, workers};
+    install_api(server, service);
+
+    int port = config.port;
+    if (port == 0) {
+      port = server.bind_to_any_port(config.host);
+    } else if (!server.bind_to_port(config.host, port)) {
+      port = -1;
+    }
+    if (port < 0) {
+      std::cerr << "aeroeld: cannot listen on " << config.host << ":" << config.port << "\n";
+      return 1;
+    }
+    workers.start();
+
+    std::thread signal_thread([&] {
+      int signal = 0;
+      sigwait(&stop_signals, &signal);
+      std::cerr << "aeroeld: " << (signal == SIGTERM ? "SIGTERM" : "SIGINT")
+                << ", stopping\n";
+      // Streams end first, since the server's stop waits for its threads.
+      hub.shutdown();
+      server.stop();
+    });
+
+    std::cout << "aeroeld listening on http://" << config.host << ":" << port << "/ (database "
+              << config.db_path << ", " << config.workers << " workers)" << std::endl;
+    server.listen_after_bind();
+    // Ended by itself (not by a signal): wake the signal thread so it can be joined.
+    if (!hub.stopping()) pthread_kill(signal_thread.native_handle(), SIGTERM);
+
+    workers.stop();
+    signal_thread.join();
+    std::cerr << "aeroeld: stopped; database closed\n";
+  } catch (const std::exception& e) {
+    std::cerr << "aeroeld: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,659 @@
+#include "server/http_api.h"
+
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <fstream>
+#include <sstream>
+#include <type_traits>
+
+#include "api/case.h"
+#include "api/case_schema.h"
+#include "api/json_text.h"
+#include "api/overrides.h"
+#include "api/presets.h"
+#include "server/series_rows.h"
+#include "server/web_assets.h"
+
+// After the headers that bring Eigen: <resolv.h>, which httplib includes, defines macros
+// that break Eigen's templates.
+#include <httplib.h>
+
+namespace aeroel::server {
+
+namespace {
+
+using api::Json;
+
+constexpr const char* kProblemType = "application/problem+json";
+constexpr const char* kJsonType = "application/json";
+constexpr auto kHeartbeat = std::chrono::seconds(15);
+// A stream re-checks its socket at least this often while nothing happens, so a client that
+// went away frees its thread within a second.
+constexpr auto kStreamPoll = std::chrono::milliseconds(1000);
+constexpr int kStreamBatch = 500;
+constexpr int kDefaultListLimit = 50;
+constexpr int kMaxListLimit = 500;
+constexpr const char* kRetryAfterQueueFull_s = "30";
+
+const char* const kStatuses[] = {"queued", "running", "succeeded", "failed", "cancelled"};
+
+// ---------------------------------------------------------------------------------------
+// Responses
+
+std::string reason_phrase(int status) {
+  switch (status) {
+    case 400: return "Bad Request";
+    case 401: return "Unauthorized";
+    case 404: return "Not Found";
+    case 405: return "Method Not Allowed";
+    case 409: return "Conflict";
+    case 413: return "Payload Too Large";
+    case 422: return "Unprocessable Content";
+    case 500: return "Internal Server Error";
+    case 503: return "Service Unavailable";
+    default: return "Error";
+  }
+}
+
+// The problem's `type` is a relative URI naming the kind of problem; docs/service.md lists
+// them.
+void problem(httplib::Response& res, int status, const std::string& type,
+             const std::string& detail, const api::Errors& errors = {}) {
+  Json p = Json::object();
+  p["type"] = "/problems/" + type;
+  p["title"] = reason_phrase(status);
+  p["status"] = status;
+  p["detail"] = detail;
+  if (!errors.empty()) {
+    Json list = Json::array();
+    for (const api::FieldError& e : errors) {
+      list.push_back(Json{{"path", e.path}, {"value", e.value}, {"rule", e.rule}});
+    }
+    p["errors"] = std::move(list);
+  }
+  res.status = status;
+  res.set_content(p.dump() + "\n", kProblemType);
+}
+
+void reply_json(httplib::Response& res, int status, const Json& body) {
+  res.status = status;
+  res.set_content(body.dump() + "\n", kJsonType);
+}
+
+std::string rfc3339(std::int64_t ms) {
+  const std::time_t seconds = static_cast<std::time_t>(ms / 1000);
+  std::tm utc{};
+  gmtime_r(&seconds, &utc);
+  char buffer[40];
+  const std::size_t n = std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%S", &utc);
+  std::snprintf(buffer + n, sizeof buffer - n, ".%03dZ", static_cast<int>(ms % 1000));
+  return buffer;
+}
+
+Json optional_time(const std::optional<std::int64_t>& ms) {
+  return ms ? Json(rfc3339(*ms)) : Json(nullptr);
+}
+
+std::string case_path(std::int64_t id) { return "/v1/cases/" + std::to_string(id); }
+
+Json case_resource(const db::CaseRecord& r) {
+  Json c = Json::object();
+  c["id"] = r.id;
+  c["name"] = r.name;
+  c["kind"] = r.kind;
+  c["status"] = r.status;
+  c["progress"] = r.progress;
+  c["created"] = rfc3339(r.created_ms);
+  c["started"] = optional_time(r.started_ms);
+  c["finished"] = optional_time(r.finished_ms);
+  c["error"] = r.error ? Json(*r.error) : Json(nullptr);
+  c["attempts"] = r.attempts;
+  c["cancel_requested"] = r.cancel_requested;
+  const std::string self = case_path(r.id);
+  c["links"] = Json{{"self", self},
+                    {"results", self + "/results"},
+                    {"series", self + "/series"},
+                    {"events", self + "/events"},
+                    {"files", self + "/files"}};
+  return c;
+}
+
+std::optional<std::int64_t> parse_id(const std::string& text) {
+  std::int64_t id = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), id);
+  if (ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return id;
+}
+
+// The case of the route's first capture, or a 404 problem.
+std::optional<db::CaseRecord> find_case(Service& s, const httplib::Request& req,
+                                        httplib::Response& res) {
+  const std::optional<std::int64_t> id = parse_id(req.matches[1]);
+  std::optional<db::CaseRecord> record;
+  if (id) record = s.store.get_case(*id);
+  if (!record) problem(res, 404, "unknown-case", "no case with id " + std::string(req.matches[1]));
+  return record;
+}
+
+// ---------------------------------------------------------------------------------------
+// Submission
+
+// What a case costs, for the limits: time steps and points (grid points of a flow case,
+// nodes of a structure).
+struct CaseSize {
+  long steps = 0;
+  long points = 0;
+  std::string steps_path;
+  Json steps_value;
+  std::string points_path;
+};
+
+CaseSize size_of(const api::Case& c) {
+  return std::visit(
+      [](const auto& body) -> CaseSize {
+        using Body = std::decay_t<decltype(body)>;
+        if constexpr (std::is_same_v<Body, api::StructureCase>) {
+          return {std::lround(body.options.t_end / body.options.dt),
+                  static_cast<long>(body.model.nodes.size()), "time.t_end_s",
+                  body.options.t_end, "members"};
+        } else {
+          static_assert(sizeof(Body) == 0, "size_of: a case kind has no limits");
+        }
+      },
+      c.body);
+}
+
+// The case of a POST body: a case document, or {"preset": name, "overrides": {...}}. Every
+// violated rule is collected: keys of the request itself, the overrides, then the case.
+api::Result<api::Case> submitted_case(const Json& body) {
+  if (!body.is_object() || !body.contains("preset")) return api::parse_case(body);
+  api::Errors errors;
+  for (const auto& [key, value] : body.items()) {
+    if (key != "preset" && key != "overrides") errors.push_back({key, value, "unknown key"});
+  }
+  const Json& name = body["preset"];
+  if (!name.is_string()) {
+    errors.push_back({"preset", name, "must be a string"});
+    return errors;
+  }
+  api::Result<Json> document = api::preset(name.get<std::string>());
+  if (!document.ok()) {
+    errors.insert(errors.end(), document.errors().begin(), document.errors().end());
+    return errors;
+  }
+  if (body.contains("overrides")) {
+    const Json& overrides = body["overrides"];
+    if (!overrides.is_object()) {
+      errors.push_back({"overrides", overrides, "must be an object of \"path\": value"});
+    } else {
+      for (api::FieldError& e : api::apply_overrides(document.value(), overrides)) {
+        e.path = "overrides." + e.path;
+        errors.push_back(std::move(e));
+      }
+    }
+  }
+  api::Result<api::Case> c = api::parse_case(document.value());
+  if (!c.ok()) errors.insert(errors.end(), c.errors().begin(), c.errors().end());
+  if (!errors.empty()) return errors;
+  return c;
+}
+
+void post_case(Service& s, const httplib::Request& req, httplib::Response& res) {
+  const api::Result<Json> body = api::parse_json_text(req.body);
+  if (!body.ok()) {
+    problem(res, 400, "not-json", "the body is not JSON", body.errors());
+    return;
+  }
+  const api::Result<api::Case> c = submitted_case(body.value());
+  if (!c.ok()) {
+    problem(res, 422, "invalid-case", "the case breaks these rules", c.errors());
+    return;
+  }
+  const CaseSize size = size_of(c.value());
+  api::Errors limits;
+  if (size.steps > s.config.max_steps) {
+    limits.push_back({size.steps_path, size.steps_value,
+                      "gives " + std::to_string(size.steps) + " time steps; this service " +
+                          "allows at most " + std::to_string(s.config.max_steps)});
+  }
+  if (size.points > s.config.max_points) {
+    limits.push_back({size.points_path, nullptr,
+                      "gives " + std::to_string(size.points) + " points; this service " +
+                          "allows at most " + std::to_string(s.config.max_points)});
+  }
+  if (!limits.empty()) {
+    problem(res, 422, "over-limit", "the case is larger than this service accepts", limits);
+    return;
+  }
+  if (s.store.count_with_status("queued") >= s.config.max_queue) {
+    res.set_header("Retry-After", kRetryAfterQueueFull_s);
+    problem(res, 503, "queue-full",
+            "the queue holds " + std::to_string(s.config.max_queue) +
+                " cases, its limit; retry later");
+    return;
+  }
+  const db::CaseRecord record = s.store.insert_case(
+      {c.value().name(), std::string(c.value().kind()), c.value().filled().dump()});
+  s.workers.wake();
+  s.hub.publish();
+  res.set_header("Location", case_path(record.id));
+  reply_json(res, 202, case_resource(record));
+}
+
+// ---------------------------------------------------------------------------------------
+// Reading cases
+
+void list_cases(Service& s, const httplib::Request& req, httplib::Response& res) {
+  api::Errors errors;
+  std::optional<std::string> status;
+  if (req.has_param("status") && !req.get_param_value("status").empty()) {
+    status = req.get_param_value("status");
+    bool known = false;
+    for (const char* k : kStatuses) known = known || *status == k;
+    if (!known) {
+      errors.push_back({"status", *status,
+                        "must be one of queued, running, succeeded, failed, cancelled"});
+    }
+  }
+  int limit = kDefaultListLimit;
+  if (req.has_param("limit")) {
+    const std::string text = req.get_param_value("limit");
+    const auto parsed = parse_id(text);
+    if (!parsed || *parsed < 1 || *parsed > kMaxListLimit) {
+      errors.push_back({"limit", text, "must be an integer in [1, 500]"});
+    } else {
+      limit = static_cast<int>(*parsed);
+    }
+  }
+  std::optional<std::int64_t> before;
+  if (req.has_param("cursor") && !req.get_param_value("cursor").empty()) {
+    const std::string text = req.get_param_value("cursor");
+    before = parse_id(text);
+    if (!before) errors.push_back({"cursor", text, "must be a cursor from next_cursor"});
+  }
+  if (!errors.empty()) {
+    problem(res, 400, "bad-query", "the query parameters break these rules", errors);
+    return;
+  }
+  const std::vector<db::CaseRecord> records = s.store.list_cases(status, limit, before);
+  Json list = Json::array();
+  for (const db::CaseRecord& r : records) list.push_back(case_resource(r));
+  Json body = Json::object();
+  body["cases"] = std::move(list);
+  body["next_cursor"] = static_cast<int>(records.size()) == limit
+                            ? Json(std::to_string(records.back().id))
+                            : Json(nullptr);
+  reply_json(res, 200, body);
+}
+
+void get_results(Service& s, const httplib::Request& req, httplib::Response& res) {
+  const auto r = find_case(s, req, res);
+  if (!r) return;
+  if (!db::is_finished(r->status)) {
+    problem(res, 409, "not-finished",
+            "case " + std::to_string(r->id) + " is " + r->status + "; results come when it ends");
+    return;
+  }
+  if (!r->summary_json) {
+    problem(res, 409, "no-results", "case " + std::to_string(r->id) + " was " + r->status +
+                                        " before it ran; it has no results");
+    return;
+  }
+  res.status = 200;
+  res.set_content(*r->summary_json, kJsonType);
+}
+
+// The stored series after `since`, as CSV text (exactly series.csv when since is absent) or
+// as JSON rows.
+void get_series(Service& s, const httplib::Request& req, httplib::Response& res) {
+  const auto r = find_case(s, req, res);
+  if (!r) return;
+  api::Errors errors;
+  std::int64_t since = -1;
+  if (req.has_param("since")) {
+    const std::string text = req.get_param_value("since");
+    const auto parsed = parse_id(text);
+    if (!parsed) errors.push_back({"since", text, "must be an integer step"});
+    else since = *parsed;
+  }
+  const std::string format = req.has_param("format") ? req.get_param_value("format") : "json";
+  if (format != "json" && format != "csv") {
+    errors.push_back({"format", format, "must be json or csv"});
+  }
+  if (!errors.empty()) {
+    problem(res, 400, "bad-query", "the query parameters break these rules", errors);
+    return;
+  }
+  const std::string header = r->series_header.value_or("");
+  const std::vector<std::string> columns = csv_columns(header);
+  std::string csv = header;
+  Json rows = Json::array();
+  for (std::int64_t after = since;;) {
+    const std::vector<db::SampleRow> batch = s.store.samples(r->id, after, 10000);
+    for (const db::SampleRow& row : batch) {
+      if (format == "csv") csv += row.row;
+      else rows.push_back(series_row(columns, row.row));
+      after = row.step;
+    }
+    if (batch.size() < 10000) break;
+  }
+  if (format == "csv") {
+    res.status = 200;
+    res.set_content(csv, "text/csv; charset=utf-8");
+    return;
+  }
+  Json columns_json = Json::array();
+  for (const std::string& c : columns) columns_json.push_back(c);
+  reply_json(res, 200, Json{{"id", r->id}, {"status", r->status}, {"columns", columns_json},
+                            {"samples", rows}});
+}
+
+void list_files(Service& s, const httplib::Request& req, httplib::Response& res) {
+  const auto r = find_case(s, req, res);
+  if (!r) return;
+  std::vector<std::string> names = s.store.file_names(r->id);
+  if (r->series_header) names.push_back("series.csv");
+  Json files = Json::array();
+  for (const std::string& n : names) {
+    files.push_back(Json{{"name", n}, {"href", case_path(r->id) + "/files/" + n}});
+  }
+  reply_json(res, 200, Json{{"id", r->id}, {"files", files}});
+}
+
+void get_file(Service& s, const httplib::Request& req, httplib::Response& res) {
+  const auto r = find_case(s, req, res);
+  if (!r) return;
+  const std::string name = req.matches[2];
+  if (name == "series.csv" && r->series_header) {
+    std::string csv = *r->series_header;
+    for (std::int64_t after = -1;;) {
+      const auto batch = s.store.samples(r->id, after, 10000);
+      for (const db::SampleRow& row : batch) {
+        csv += row.row;
+        after = row.step;
+      }
+      if (batch.size() < 10000) break;
+    }
+    res.set_content(csv, "text/csv; charset=utf-8");
+    return;
+  }
+  const std::optional<db::FileRecord> f = s.store.file(r->id, name);
+  if (!f) {
+    problem(res, 404, "unknown-file",
+            "case " + std::to_string(r->id) + " has no file " + name);
+    return;
+  }
+  res.set_content(f->body, f->content_type.c_str());
+}
+
+void delete_case(Service& s, const httplib::Request& req, httplib::Response& res) {
+  auto r = find_case(s, req, res);
+  if (!r) return;
+  if (req.has_param("purge") && req.get_param_value("purge") == "true") {
+    if (!db::is_finished(r->status)) {
+      problem(res, 409, "not-finished",
+              "case " + std::to_string(r->id) + " is " + r->status + "; cancel it, then purge");
+      return;
+    }
+    s.store.purge(r->id);
+    s.hub.publish();
+    res.status = 204;
+    return;
+  }
+  if (r->status == "queued" && s.store.cancel_queued(r->id)) {
+    s.hub.publish();
+    reply_json(res, 200, case_resource(*s.store.get_case(r->id)));
+    return;
+  }
+  if (s.store.request_cancel(r->id)) {
+    s.workers.cancel(r->id);
+    reply_json(res, 202, case_resource(*s.store.get_case(r->id)));
+    return;
+  }
+  // Finished already (or it just finished): cancelling again changes nothing.
+  reply_json(res, 200, case_resource(*s.store.get_case(r->id)));
+}
+
+// ---------------------------------------------------------------------------------------
+// Server-Sent Events
+
+struct Stream {
+  std::int64_t id = 0;
+  std::int64_t last_step = -1;  // samples up to here were sent
+  std::string status;           // last status sent
+  std::vector<std::string> columns;
+  std::chrono::steady_clock::time_point last_write;
+};
+
+std::string sse(const char* event, const Json& data, std::optional<std::int64_t> id = {}) {
+  std::string text;
+  if (id) text += "id: " + std::to_string(*id) + "\n";
+  return text + "event: " + event + "\ndata: " + data.dump() + "\n\n";
+}
+
+// What the stream has not yet sent; true when it is complete (the case ended and every
+// sample is out).
+bool next_events(Service& s, Stream& st, std::string& out) {
+  const std::optional<db::CaseRecord> r = s.store.get_case(st.id);
+  if (!r) {
+    out += sse("done", Json{{"id", st.id}, {"status", "purged"}});
+    return true;
+  }
+  if (r->status != st.status) {
+    st.status = r->status;
+    out += sse("status", case_resource(*r));
+  }
+  if (st.columns.empty() && r->series_header) st.columns = csv_columns(*r->series_header);
+  const std::vector<db::SampleRow> rows = s.store.samples(st.id, st.last_step, kStreamBatch);
+  for (const db::SampleRow& row : rows) {
+    out += sse("sample", series_row(st.columns, row.row), row.step);
+    st.last_step = row.step;
+  }
+  if (db::is_finished(r->status) && static_cast<int>(rows.size()) < kStreamBatch) {
+    out += sse("done", Json{{"id", r->id},
+                            {"status", r->status},
+                            {"samples", s.store.sample_count(r->id)},
+                            {"error", r->error ? Json(*r->error) : Json(nullptr)}});
+    return true;
+  }
+  return false;
+}
+
+void get_events(Service& s, const httplib::Request& req, httplib::Response& res) {
+  const auto r = find_case(s, req, res);
+  if (!r) return;
+  auto stream = std::make_shared<Stream>();
+  stream->id = r->id;
+  if (req.has_header("Last-Event-ID")) {
+    if (const auto last = parse_id(req.get_header_value("Last-Event-ID"))) {
+      stream->last_step = *last;
+    }
+  }
+  if (++s.metrics.sse_subscribers > s.config.max_subscribers) {
+    --s.metrics.sse_subscribers;
+    res.set_header("Retry-After", "5");
+    problem(res, 503, "too-many-streams",
+            "this service serves at most " + std::to_string(s.config.max_subscribers) +
+                " event streams at once");
+    return;
+  }
+  res.set_header("Cache-Control", "no-cache");
+  res.set_header("X-Accel-Buffering", "no");
+  stream->last_write = std::chrono::steady_clock::now();
+  // Never returns true without writing: httplib 0.11 calls a provider again at once, so a
+  // provider with nothing to say waits here (bounded, so a dead socket is noticed).
+  res.set_chunked_content_provider(
+      "text/event-stream",
+      [&s, stream](std::size_t, httplib::DataSink& sink) {
+        for (;;) {
+          if (s.hub.stopping() || !sink.is_writable()) return false;
+          const std::uint64_t seen = s.hub.version();
+          std::string out;
+          bool complete = false;
+          try {
+            complete = next_events(s, *stream, out);
+          } catch (const std::exception&) {
+            return false;
+          }
+          const auto now = std::chrono::steady_clock::now();
+          if (out.empty() && now - stream->last_write >= kHeartbeat) out = ": heartbeat\n\n";
+          if (!out.empty()) {
+            if (!sink.write(out.data(), out.size())) return false;
+            stream->last_write = now;
+            if (complete) sink.done();
+            return true;
+          }
+          s.hub.wait(seen, kStreamPoll);
+        }
+      },
+      [&s](bool) { --s.metrics.sse_subscribers; });
+}
+
+// ---------------------------------------------------------------------------------------
+// Static content
+
+std::string read_file_or_empty(const std::string& dir, const char* name) {
+  std::ifstream in(dir + "/" + name, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void serve_asset(Service& s, httplib::Response& res, const char* name, std::string_view embedded,
+                 const char* type) {
+  if (!s.config.web_dir.empty()) {
+    res.set_content(read_file_or_empty(s.config.web_dir, name), type);
+  } else {
+    res.set_content(std::string(embedded), type);
+  }
+}
+
+bool authorized(const Service& s, const httplib::Request& req) {
+  if (s.config.token.empty() || req.path == "/healthz") return true;
+  return req.get_header_value("Authorization") == "Bearer " + s.config.token;
+}
+
+}  // namespace
+
+void install_api(httplib::Server& server, Service& s) {
+  server.set_payload_max_length(s.config.max_body_bytes);
+
+  server.set_pre_routing_handler([&s](const httplib::Request& req, httplib::Response& res) {
+    if (authorized(s, req)) return httplib::Server::HandlerResponse::Unhandled;
+    res.set_header("WWW-Authenticate", "Bearer realm=\"aeroeld\"");
+    problem(res, 401, "unauthorized",
+            req.has_header("Authorization") ? "the bearer token is wrong"
+                                            : "this service needs Authorization: Bearer TOKEN");
+    return httplib::Server::HandlerResponse::Handled;
+  });
+  // Statuses that httplib sets itself (404 for no route, 413 over the payload limit, 400 for
+  // a malformed request) get a problem body too; ours already have one.
+  server.set_error_handler(httplib::Server::HandlerWithResponse(
+      [](const httplib::Request& req, httplib::Response& res) {
+    if (!res.body.empty()) {
+      return httplib::Server::HandlerResponse::Unhandled;
+    }
+    if (res.status == 413) {
+      problem(res, 413, "body-too-large", "the body is larger than this service accepts");
+    } else if (res.status == 404) {
+      problem(res, 404, "not-found", "no resource at " + req.path);
+    } else {
+      problem(res, res.status, "http", reason_phrase(res.status));
+    }
+    return httplib::Server::HandlerResponse::Handled;
+  }));
+  server.set_exception_handler(
+      [](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
+        std::string what = "unknown error";
+        try {
+          if (ep) std::rethrow_exception(ep);
+        } catch (const std::exception& e) {
+          what = e.what();
+        } catch (...) {
+        }
+        problem(res, 500, "internal", what);
+      });
+  server.set_logger([&s](const httplib::Request& req, const httplib::Response& res) {
+    s.metrics.count_request(req.method, route_of(req.path), res.status);
+  });
+
+  server.Get("/", [&s](const httplib::Request&, httplib::Response& res) {
+    serve_asset(s, res, "index.html", index_html(), "text/html; charset=utf-8");
+  });
+  server.Get("/app.js", [&s](const httplib::Request&, httplib::Response& res) {
+    serve_asset(s, res, "app.js", app_js(), "text/javascript; charset=utf-8");
+  });
+  server.Get("/style.css", [&s](const httplib::Request&, httplib::Response& res) {
+    serve_asset(s, res, "style.css", style_css(), "text/css; charset=utf-8");
+  });
+
+  server.Get("/healthz", [](const httplib::Request&, httplib::Response& res) {
+    reply_json(res, 200, Json{{"status", "ok"}});
+  });
+  server.Get("/readyz", [&s](const httplib::Request&, httplib::Response& res) {
+    const bool writable = s.store.writable();
+    const int alive = s.workers.alive();
+    const bool ready = writable && alive == s.workers.count();
+    reply_json(res, ready ? 200 : 503,
+               Json{{"status", ready ? "ready" : "not ready"},
+                    {"database_writable", writable},
+                    {"workers_alive", alive},
+                    {"workers", s.workers.count()}});
+  });
+  server.Get("/metrics", [&s](const httplib::Request&, httplib::Response& res) {
+    StoreGauges g{s.store.count_by_status(), s.workers.busy(), s.workers.count()};
+    res.set_content(s.metrics.render(g), "text/plain; version=0.0.4; charset=utf-8");
+  });
+
+  server.Get("/v1/openapi.json", [](const httplib::Request&, httplib::Response& res) {
+    res.set_content(std::string(openapi_json()), kJsonType);
+  });
+  server.Get("/v1/schema", [](const httplib::Request&, httplib::Response& res) {
+    res.set_content(std::string(api::case_schema()), "application/schema+json");
+  });
+  server.Get("/v1/presets", [](const httplib::Request&, httplib::Response& res) {
+    Json list = Json::array();
+    for (const api::PresetInfo& p : api::presets()) {
+      list.push_back(Json{{"name", p.name},
+                          {"description", p.description},
+                          {"href", "/v1/presets/" + std::string(p.name)}});
+    }
+    reply_json(res, 200, Json{{"presets", list}});
+  });
+  server.Get("/v1/presets/([^/]+)", [](const httplib::Request& req, httplib::Response& res) {
+    const api::Result<Json> p = api::preset(std::string(req.matches[1]));
+    if (!p.ok()) {
+      problem(res, 404, "unknown-preset", api::to_string(p.errors().front()), p.errors());
+      return;
+    }
+    reply_json(res, 200, p.value());
+  });
+
+  server.Post("/v1/cases", [&s](const httplib::Request& req, httplib::Response& res) {
+    post_case(s, req, res);
+  });
+  server.Get("/v1/cases", [&s](const httplib::Request& req, httplib::Response& res) {
+    list_cases(s, req, res);
+  });
+  server.Get(R"(/v1/cases/([^/]+))", [&s](const httplib::Request& req, httplib::Response& res) {
+    if (const auto r = find_case(s, req, res)) reply_json(res, 200, case_resource(*r));
+  });
+  server.Delete(R"(/v1/cases/([^/]+))",
+                [&s](const httplib::Request& req, httplib::Response& res) {
+                  delete_case(s, req, res);
+                });
+  server.Get(R"(/v1/cases/([^/]+)/results)",
+             [&s](const httplib::Request& req, httplib::Response& res) { get_results(s, req, res); });
+  server.Get(R"(/v1/cases/([^/]+)/series)",
+             [&s](const httplib::Request& req, httplib::Response& res) { get_series(s, req, res); });
+  server.Get(R"(/v1/cases/([^/]+)/events)",
+             [&s](const httplib::Request& req, httplib::Response& res) { get_events(s, req, res); });
+  server.Get(R"(/v1/cases/([^/]+)/files)",
+             [&s](const httplib::Request& req, httplib::Response& res) { list_files(s, req, res); });
+  server.Get(R"(/v1/cases/([^/]+)/files/([^/]+))",
+             [&s](const httplib::Request& req, httplib::Response& res) { get_file(s, req, res); });
+}
+
+}  // namespace aeroel::server

@@ -1,0 +1,31 @@
+// The REST API of aeroeld (docs/service.md, api/openapi.json): routes on an httplib::Server.
+// Handlers only read and write the store and wake the workers; no case runs on an HTTP
+// thread. Every error is application/problem+json: type, title, status, detail, and for a
+// rejected case `errors: [{path, value, rule}]`, every violated rule.
+#pragma once
+
+#include "db/store.h"
+#include "server/case_workers.h"
+#include "server/event_hub.h"
+#include "server/metrics.h"
+#include "server/service_config.h"
+
+namespace httplib {
+class Server;
+}
+
+namespace aeroel::server {
+
+struct Service {
+  const ServiceConfig& config;
+  db::Store& store;
+  EventHub& hub;
+  Metrics& metrics;
+  CaseWorkers& workers;
+};
+
+// Installs the routes, the token check, the error and exception handlers, the request
+// counter and the payload limit. `service` must outlive the server.
+void install_api(httplib::Server& server, Service& service);
+
+}  // namespace aeroel::server

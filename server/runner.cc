@@ -1,0 +1,30 @@
+#include "server/runner.h"
+
+#include <cstdio>
+#include <type_traits>
+
+#include "server/run_structure.h"
+
+namespace aeroel::server {
+
+RunOutcome run(const api::Case& c, RunSink& sink) {
+  return std::visit(
+      [&](const auto& body) -> RunOutcome {
+        using Body = std::decay_t<decltype(body)>;
+        if constexpr (std::is_same_v<Body, api::StructureCase>) {
+          return run_structure(body, sink);
+        } else {
+          static_assert(sizeof(Body) == 0, "run: a case kind has no runner");
+        }
+      },
+      c.body);
+}
+
+std::string describe(const SolverError& e) {
+  char t[32];
+  std::snprintf(t, sizeof t, "%.6g", e.time());
+  return "solver failure at step " + std::to_string(e.step()) + " (t = " + t +
+         " s): " + e.reason();
+}
+
+}  // namespace aeroel::server

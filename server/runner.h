@@ -1,0 +1,42 @@
+// Runs a validated case of any kind and tells a RunSink what it produces, as it happens.
+// The command line's sink writes an output directory (run_case.h), the daemon's writes the
+// store (case_worker.h): both run the same code, so they produce the same numbers.
+//
+// The series is the run's table, one row per output step: `begin` gives the CSV header
+// (column names with their units), `sample` each row as CSV text with its step and time.
+#pragma once
+
+#include <string>
+
+#include "api/case.h"
+#include "solver/run_control.h"
+
+namespace aeroel::server {
+
+enum class RunStatus { Succeeded, Failed, Cancelled };
+
+struct RunOutcome {
+  RunStatus status = RunStatus::Succeeded;
+  api::Json summary;  // summary.json, whatever the status
+  std::string error;  // "solver failure at step 124 (t = 12.4 s): ..." when failed
+  long steps = 0;     // steps completed
+};
+
+class RunSink {
+ public:
+  virtual ~RunSink() = default;
+  // Before the first step: the case with every default filled in, the series header.
+  virtual void begin(const api::Json& filled_case, const std::string& csv_header) = 0;
+  // One series row (with its newline).
+  virtual void sample(long step, double t, const std::string& csv_row) = 0;
+  // After every step; false asks the run to stop (the outcome is then Cancelled).
+  virtual bool progress(const Progress& p) = 0;
+};
+
+// Solver failures and cancellation are outcomes; what the sink throws propagates.
+RunOutcome run(const api::Case& c, RunSink& sink);
+
+// "solver failure at step 124 (t = 12.4 s): Newton did not converge ..."
+std::string describe(const SolverError& e);
+
+}  // namespace aeroel::server

@@ -1,0 +1,132 @@
+#include "server/service_config.h"
+
+#include <charconv>
+
+namespace aeroel::server {
+
+namespace {
+
+struct Option {
+  const char* flag;
+  const char* env;
+  const char* help;
+  // Stores the value; returns an error message.
+  std::function<std::optional<std::string>(ServiceConfig&, const std::string&)> set;
+};
+
+template <class Int>
+std::optional<std::string> parse_int(const std::string& text, Int min, Int& out) {
+  Int value{};
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size()) return "not an integer";
+  if (value < min) return "must be >= " + std::to_string(min);
+  out = value;
+  return std::nullopt;
+}
+
+std::optional<std::string> parse_listen(ServiceConfig& c, const std::string& text) {
+  const auto colon = text.rfind(':');
+  if (colon == std::string::npos || colon == 0) return "must be HOST:PORT";
+  int port = 0;
+  if (auto e = parse_int(text.substr(colon + 1), 0, port)) return e;
+  if (port > 65535) return "port must be <= 65535";
+  c.host = text.substr(0, colon);
+  c.port = port;
+  return std::nullopt;
+}
+
+const std::vector<Option>& options() {
+  static const std::vector<Option> list = {
+      {"--listen", "AEROELD_LISTEN", "HOST:PORT to listen on (default 127.0.0.1:8080; port 0 picks a free one)",
+       parse_listen},
+      {"--db", "AEROELD_DB", "SQLite database file (default ./var/aeroel.db)",
+       [](ServiceConfig& c, const std::string& v) -> std::optional<std::string> {
+         if (v.empty()) return "must not be empty";
+         c.db_path = v;
+         return std::nullopt;
+       }},
+      {"--workers", "AEROELD_WORKERS", "worker threads running cases (default 2)",
+       [](ServiceConfig& c, const std::string& v) { return parse_int(v, 1, c.workers); }},
+      {"--token", "AEROELD_TOKEN", "bearer token required on every route but /healthz",
+       [](ServiceConfig& c, const std::string& v) -> std::optional<std::string> {
+         c.token = v;
+         return std::nullopt;
+       }},
+      {"--max-body-bytes", "AEROELD_MAX_BODY_BYTES", "largest request body (default 1048576)",
+       [](ServiceConfig& c, const std::string& v) {
+         return parse_int(v, std::size_t{1}, c.max_body_bytes);
+       }},
+      {"--max-steps", "AEROELD_MAX_STEPS", "most time steps of one case (default 1000000)",
+       [](ServiceConfig& c, const std::string& v) { return parse_int(v, 1L, c.max_steps); }},
+      {"--max-points", "AEROELD_MAX_POINTS",
+       "most grid points or structural nodes of one case (default 100000)",
+       [](ServiceConfig& c, const std::string& v) { return parse_int(v, 1L, c.max_points); }},
+      {"--max-queue", "AEROELD_MAX_QUEUE", "most queued cases before POST answers 503 (default 100)",
+       [](ServiceConfig& c, const std::string& v) { return parse_int(v, 1L, c.max_queue); }},
+      {"--max-subscribers", "AEROELD_MAX_SUBSCRIBERS", "most open event streams (default 32)",
+       [](ServiceConfig& c, const std::string& v) { return parse_int(v, 1, c.max_subscribers); }},
+      {"--http-threads", "AEROELD_HTTP_THREADS", "HTTP threads (default max-subscribers + 16)",
+       [](ServiceConfig& c, const std::string& v) { return parse_int(v, 1, c.http_threads); }},
+      {"--web-dir", "AEROELD_WEB_DIR", "serve the web page from this folder (development)",
+       [](ServiceConfig& c, const std::string& v) -> std::optional<std::string> {
+         c.web_dir = v;
+         return std::nullopt;
+       }},
+  };
+  return list;
+}
+
+}  // namespace
+
+std::optional<std::string> parse_service_config(
+    const std::vector<std::string>& args,
+    const std::function<std::optional<std::string>(const char*)>& env, ServiceConfig& config,
+    bool& help) {
+  help = false;
+  for (const Option& o : options()) {
+    if (const auto value = env(o.env)) {
+      if (auto e = o.set(config, *value)) return std::string(o.env) + " = " + *value + ": " + *e;
+    }
+  }
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--help" || a == "-h") {
+      help = true;
+      return std::nullopt;
+    }
+    std::string flag = a, value;
+    bool has_value = false;
+    if (const auto eq = a.find('='); a.rfind("--", 0) == 0 && eq != std::string::npos) {
+      flag = a.substr(0, eq);
+      value = a.substr(eq + 1);
+      has_value = true;
+    }
+    const Option* option = nullptr;
+    for (const Option& o : options()) {
+      if (flag == o.flag) option = &o;
+    }
+    if (!option) return "unknown option " + a;
+    if (!has_value) {
+      if (i + 1 >= args.size()) return flag + " needs a value";
+      value = args[++i];
+    }
+    if (auto e = option->set(config, value)) return flag + " " + value + ": " + *e;
+  }
+  if (config.http_threads == 0) config.http_threads = config.max_subscribers + 16;
+  return std::nullopt;
+}
+
+std::string service_usage() {
+  std::string text =
+      "usage: aeroeld [OPTIONS]\n\nThe aeroel service: REST API under /v1, a web page at /, "
+      "cases run by worker threads and\nstored in SQLite. Each option also reads from its "
+      "environment variable; the flag wins.\n\n";
+  for (const Option& o : options()) {
+    text += "  " + std::string(o.flag) + " VALUE  (" + o.env + ")\n      " + o.help + "\n";
+  }
+  text += "\nSIGTERM or SIGINT stops it: running cases go back to the queue, exit 0.\n"
+          "docs/service.md describes the API.\n";
+  return text;
+}
+
+}  // namespace aeroel::server

@@ -1,0 +1,38 @@
+// The daemon's configuration: embedded defaults, overridden by environment variables
+// (AEROELD_LISTEN, ...), overridden by flags (--listen, ...). `aeroeld --help` lists them.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace aeroel::server {
+
+struct ServiceConfig {
+  std::string host = "127.0.0.1";
+  int port = 8080;  // 0: any free port (the daemon prints the one it got)
+  std::string db_path = "./var/aeroel.db";
+  int workers = 2;
+  std::string token;  // empty: no authentication
+  // Limits.
+  std::size_t max_body_bytes = 1 << 20;
+  long max_steps = 1000000;     // time steps of one case
+  long max_points = 100000;     // grid points (flow) or structural nodes of one case
+  long max_queue = 100;         // queued cases; above it POST answers 503
+  int max_subscribers = 32;     // open event streams
+  int http_threads = 0;         // 0: max_subscribers + 16, so streams never starve requests
+  std::string web_dir;          // serve the page from here instead of the embedded copy
+};
+
+// Parses the flags after the program name; `env` returns the variable's value or nullopt.
+// Returns an error message, or nullopt with `config` filled in. --help sets `help`.
+std::optional<std::string> parse_service_config(
+    const std::vector<std::string>& args,
+    const std::function<std::optional<std::string>(const char*)>& env, ServiceConfig& config,
+    bool& help);
+
+std::string service_usage();
+
+}  // namespace aeroel::server

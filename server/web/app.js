@@ -1,0 +1,282 @@
+// The aeroel web page: no framework, no build step. Talks to the daemon's /v1 API; the plot
+// follows a case's /events stream (Server-Sent Events), one point per `sample` event.
+"use strict";
+
+const $ = (id) => document.getElementById(id);
+let selected = null;      // id of the case being watched
+let source = null;        // its EventSource
+let series = null;        // {x: column, ys: [columns], points: [{x, y: {...}}]}
+let redraw = false;
+
+async function api(path, options = {}) {
+  const response = await fetch(path, options);
+  const text = await response.text();
+  let body = null;
+  try { body = text ? JSON.parse(text) : null; } catch (e) { body = text; }
+  return { status: response.status, body, headers: response.headers };
+}
+
+function problemText(body) {
+  if (!body || typeof body !== "object") return String(body);
+  const lines = [body.detail || body.title || "error"];
+  for (const e of body.errors || []) {
+    lines.push(`${e.path}${e.value === null || e.value === undefined ? "" : " = " + JSON.stringify(e.value)}: ${e.rule}`);
+  }
+  return lines.join("\n");
+}
+
+// ------------------------------------------------------------------ submission
+
+async function loadPresets() {
+  const r = await api("/v1/presets");
+  const select = $("preset");
+  for (const p of r.body.presets) {
+    const option = document.createElement("option");
+    option.value = p.name;
+    option.textContent = `${p.name} — ${p.description}`;
+    select.appendChild(option);
+  }
+}
+
+// "path=value" lines: the value is JSON when it parses, a string otherwise (as `aeroel --set`).
+function parseOverrides(text) {
+  const overrides = {};
+  for (const raw of text.split("\n")) {
+    const line = raw.trim();
+    if (!line) continue;
+    const eq = line.indexOf("=");
+    if (eq < 1) throw new Error(`override "${line}" is not path=value`);
+    const value = line.slice(eq + 1).trim();
+    try { overrides[line.slice(0, eq).trim()] = JSON.parse(value); }
+    catch (e) { overrides[line.slice(0, eq).trim()] = value; }
+  }
+  return overrides;
+}
+
+async function submit(bodyText) {
+  const out = $("submit-result");
+  out.className = "";
+  out.textContent = "submitting…";
+  const r = await api("/v1/cases", { method: "POST", headers: { "Content-Type": "application/json" }, body: bodyText });
+  if (r.status === 202) {
+    out.textContent = `queued as case ${r.body.id}`;
+    await refreshCases();
+    watch(r.body.id);
+  } else {
+    out.className = "error";
+    out.textContent = `${r.status}: ${problemText(r.body)}`;
+  }
+}
+
+$("preset-form").addEventListener("submit", (event) => {
+  event.preventDefault();
+  let overrides;
+  try { overrides = parseOverrides($("overrides").value); }
+  catch (e) { $("submit-result").className = "error"; $("submit-result").textContent = e.message; return; }
+  submit(JSON.stringify({ preset: $("preset").value, overrides }));
+});
+$("json-form").addEventListener("submit", (event) => {
+  event.preventDefault();
+  submit($("case-json").value);
+});
+
+// ------------------------------------------------------------------ case list
+
+function cell(row, content) {
+  const td = document.createElement("td");
+  if (content instanceof Node) td.appendChild(content); else td.textContent = content;
+  row.appendChild(td);
+  return td;
+}
+
+async function refreshCases() {
+  const r = await api("/v1/cases?limit=50");
+  if (r.status !== 200) return;
+  const rows = $("case-rows");
+  rows.replaceChildren();
+  for (const c of r.body.cases) {
+    const tr = document.createElement("tr");
+    tr.dataset.id = c.id;
+    if (c.id === selected) tr.className = "selected";
+    cell(tr, String(c.id));
+    cell(tr, c.name);
+    cell(tr, c.kind);
+    const status = cell(tr, c.status);
+    status.className = `status ${c.status}`;
+    const bar = document.createElement("progress");
+    bar.max = 1;
+    bar.value = c.progress;
+    cell(tr, bar);
+    cell(tr, c.created.replace("T", " ").slice(0, 19));
+    const actions = document.createElement("span");
+    if (c.status === "queued" || c.status === "running") {
+      const cancel = document.createElement("button");
+      cancel.textContent = "cancel";
+      cancel.addEventListener("click", async (event) => {
+        event.stopPropagation();
+        await api(`/v1/cases/${c.id}`, { method: "DELETE" });
+        refreshCases();
+      });
+      actions.appendChild(cancel);
+    }
+    cell(tr, actions);
+    tr.addEventListener("click", () => watch(c.id));
+    rows.appendChild(tr);
+  }
+}
+
+async function refreshHealth() {
+  const r = await api("/readyz").catch(() => null);
+  $("health").textContent = r && r.status === 200 ? `ready · ${r.body.workers} workers` : "not ready";
+}
+
+// ------------------------------------------------------------------ live plot
+
+// Which columns to draw, from what the series has: the aeroelastic history (alpha, and the
+// lift and moment coefficients) when present, the energy balance of a structure case else.
+function chooseColumns(columns) {
+  const x = ["t_s", "t"].find((c) => columns.includes(c)) || "step";
+  const preferred = [["alpha_deg", "alpha"], ["cl"], ["cm"], ["h"], ["total_J"], ["energy_error_J"]];
+  let ys = [];
+  for (const group of preferred) {
+    const found = group.find((c) => columns.includes(c));
+    if (found) ys.push(found);
+  }
+  if (ys.some((c) => ["alpha_deg", "alpha", "cl", "cm", "h"].includes(c))) {
+    ys = ys.filter((c) => !c.endsWith("_J"));
+  }
+  if (ys.length === 0) ys = columns.filter((c) => c !== x && c !== "step").slice(0, 2);
+  return { x, ys };
+}
+
+function setupPlots(columns) {
+  const { x, ys } = chooseColumns(columns);
+  series = { x, ys, points: [] };
+  const plots = $("plots");
+  plots.replaceChildren();
+  for (const y of ys) {
+    const figure = document.createElement("figure");
+    const canvas = document.createElement("canvas");
+    canvas.dataset.column = y;
+    const caption = document.createElement("figcaption");
+    caption.textContent = `${y} against ${x}`;
+    figure.append(canvas, caption);
+    plots.appendChild(figure);
+  }
+}
+
+function niceNumber(v) {
+  if (v === 0) return "0";
+  const a = Math.abs(v);
+  return a >= 1e4 || a < 1e-3 ? v.toExponential(2) : String(Number(v.toPrecision(4)));
+}
+
+function drawPlot(canvas, column) {
+  const ratio = window.devicePixelRatio || 1;
+  const width = canvas.clientWidth || 420, height = canvas.clientHeight || 240;
+  canvas.width = width * ratio;
+  canvas.height = height * ratio;
+  const g = canvas.getContext("2d");
+  g.scale(ratio, ratio);
+  g.clearRect(0, 0, width, height);
+  const pts = series.points.filter((p) => Number.isFinite(p.y[column]));
+  const left = 70, right = 10, top = 10, bottom = 28;
+  g.strokeStyle = "#d6dbe1";
+  g.strokeRect(left, top, width - left - right, height - top - bottom);
+  if (pts.length === 0) return;
+  let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
+  for (const p of pts) {
+    x0 = Math.min(x0, p.x); x1 = Math.max(x1, p.x);
+    y0 = Math.min(y0, p.y[column]); y1 = Math.max(y1, p.y[column]);
+  }
+  if (x1 === x0) x1 = x0 + 1;
+  if (y1 === y0) { const pad = Math.abs(y0) * 1e-6 || 1e-12; y0 -= pad; y1 += pad; }
+  const sx = (v) => left + (v - x0) / (x1 - x0) * (width - left - right);
+  const sy = (v) => top + (1 - (v - y0) / (y1 - y0)) * (height - top - bottom);
+  g.fillStyle = "#6b7480";
+  g.font = "11px system-ui, sans-serif";
+  g.fillText(niceNumber(y1), 4, top + 10);
+  g.fillText(niceNumber(y0), 4, height - bottom);
+  g.fillText(niceNumber(x0), left, height - 10);
+  const label = niceNumber(x1);
+  g.fillText(label, width - right - g.measureText(label).width, height - 10);
+  g.strokeStyle = "#1f6feb";
+  g.lineWidth = 1.5;
+  g.beginPath();
+  pts.forEach((p, i) => (i === 0 ? g.moveTo(sx(p.x), sy(p.y[column])) : g.lineTo(sx(p.x), sy(p.y[column]))));
+  g.stroke();
+}
+
+function drawAll() {
+  if (redraw && series) {
+    for (const canvas of $("plots").querySelectorAll("canvas")) drawPlot(canvas, canvas.dataset.column);
+    $("plots").dataset.points = String(series.points.length);
+    redraw = false;
+  }
+  requestAnimationFrame(drawAll);
+}
+
+function showLinks(c) {
+  const links = $("watch-links");
+  links.replaceChildren();
+  const add = (href, text) => {
+    const a = document.createElement("a");
+    a.href = href;
+    a.textContent = text;
+    a.target = "_blank";
+    links.append(a, " · ");
+  };
+  add(c.links.self, "case");
+  add(c.links.results, "results");
+  add(`${c.links.series}?format=csv`, "series.csv");
+  add(c.links.files, "files");
+  add(`${c.links.files}/case.json`, "case.json");
+  if (c.error) {
+    const e = document.createElement("div");
+    e.className = "error";
+    e.textContent = c.error;
+    links.appendChild(e);
+  }
+}
+
+function watch(id) {
+  if (source) source.close();
+  selected = id;
+  series = null;
+  $("plots").replaceChildren();
+  $("plots").dataset.points = "0";
+  $("watch-id").textContent = String(id);
+  $("watch-note").textContent = "waiting for samples…";
+  for (const tr of $("case-rows").children) tr.className = Number(tr.dataset.id) === id ? "selected" : "";
+  // EventSource reconnects by itself and sends Last-Event-ID, so no sample is lost.
+  source = new EventSource(`/v1/cases/${id}/events`);
+  source.addEventListener("status", (event) => {
+    const c = JSON.parse(event.data);
+    $("watch-status").textContent = c.status;
+    $("watch-status").className = `status ${c.status}`;
+    showLinks(c);
+  });
+  source.addEventListener("sample", (event) => {
+    const row = JSON.parse(event.data);
+    if (!series) setupPlots(Object.keys(row));
+    series.points.push({ x: row[series.x], y: row });
+    $("watch-note").textContent = `${series.points.length} samples`;
+    redraw = true;
+  });
+  source.addEventListener("done", (event) => {
+    const d = JSON.parse(event.data);
+    $("watch-status").textContent = d.status;
+    $("watch-status").className = `status ${d.status}`;
+    $("watch-note").textContent = `${series ? series.points.length : 0} samples; ${d.status}`;
+    source.close();
+    refreshCases();
+    api(`/v1/cases/${id}`).then((r) => r.status === 200 && showLinks(r.body));
+  });
+}
+
+loadPresets();
+refreshCases();
+refreshHealth();
+setInterval(refreshCases, 1000);
+setInterval(refreshHealth, 5000);
+requestAnimationFrame(drawAll);

@@ -1,0 +1,14 @@
+// Documents compiled into the daemon so that one binary serves everything: the web page
+// (server/web/), and the OpenAPI description of the API (api/openapi.json).
+#pragma once
+
+#include <string_view>
+
+namespace aeroel::server {
+
+std::string_view index_html();
+std::string_view app_js();
+std::string_view style_css();
+std::string_view openapi_json();
+
+}  // namespace aeroel::server
