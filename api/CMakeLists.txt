@@ -13,6 +13,8 @@ add_library(aeroel_api
   overrides.cc
   presets.cc
   structure_case.cc
+  flow_case.cc
+  flow_results.cc
   structure_results.cc
   ${CMAKE_CURRENT_BINARY_DIR}/case_schema.cc
 )

@@ -62,6 +62,20 @@ const Json& ObjectReader::given(std::string_view key) const {
   return it == object_->end() ? null_json() : *it;
 }
 
+bool valid_case_name(const std::string& name) {
+  if (name.empty() || name.size() > 64 || name.front() == '.') return false;
+  return std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+           c == '.' || c == '_' || c == '-';
+  });
+}
+
+const Json* ObjectReader::raw(std::string_view key) {
+  const Json* v = find(key);
+  if (v) fill(key, *v);
+  return v;
+}
+
 const Json* ObjectReader::find(std::string_view key) {
   known_.emplace_back(key);
   const auto it = object_->find(key);

@@ -60,6 +60,10 @@ class ObjectReader {
   std::optional<Eigen::Vector2d> vector2(std::string_view key,
                                          std::optional<Eigen::Vector2d> fallback = std::nullopt);
 
+  // Any JSON value, checked by the caller; recorded as known and copied into `filled` as
+  // given. nullptr when missing.
+  const Json* raw(std::string_view key);
+
   // A nested object. A missing optional object reads as {} so that its defaults are filled.
   std::optional<ObjectReader> object(std::string_view key, Presence presence);
   // An array of objects, empty when missing and optional; one reader per element that is an
@@ -88,6 +92,12 @@ class ObjectReader {
   Json::json_pointer at_;
   std::vector<std::string> known_;
 };
+
+// A case name becomes a directory (out/<name>): 1 to 64 of A-Z a-z 0-9 . _ -, not
+// starting with a dot, so that it cannot climb out of it.
+bool valid_case_name(const std::string& name);
+inline constexpr const char* kCaseNameRule =
+    "must be 1 to 64 of the characters A-Z a-z 0-9 . _ - and not start with .";
 
 // Formats a number the way the error messages show coordinates: shortest, e.g. 1, 0.5, 1e-06.
 std::string format_number(double x);

@@ -82,22 +82,13 @@ struct Reading {
   std::optional<NodeSet> nodes;  // only when every member's geometry is valid
 };
 
-bool valid_name(const std::string& name) {
-  if (name.empty() || name.size() > 64 || name.front() == '.') return false;
-  return std::all_of(name.begin(), name.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-           c == '.' || c == '_' || c == '-';
-  });
-}
-
 void read_header(ObjectReader& top, StructureCase& result) {
   top.choice("kind", {std::string(StructureCase::kind)});
   if (const auto name = top.string("name", "structure")) {
-    if (valid_name(*name)) {
+    if (valid_case_name(*name)) {
       result.name = *name;
     } else {
-      // The name becomes a directory (out/<name>), so it must not climb out of it.
-      top.error("name", "must be 1 to 64 of the characters A-Z a-z 0-9 . _ - and not start with .");
+      top.error("name", kCaseNameRule);
     }
   }
   if (const auto integrator = top.choice("integrator", {"icec", "trapezoidal"}, "icec")) {

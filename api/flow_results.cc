@@ -1,0 +1,126 @@
+#include "api/flow_results.h"
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+
+namespace aeroel::api {
+
+namespace {
+
+void append(std::string& out, const char* format, double value) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, format, value);
+  out += buffer;
+}
+
+// Points in VTK order (j fastest, the ring closed by j = nj), as "x y 0" triples.
+std::string vts_points(const grid::StructuredGrid& g) {
+  std::string out;
+  for (int k = 0; k < g.nk; ++k) {
+    for (int jj = 0; jj <= g.nj; ++jj) {
+      const int i = g.index(jj % g.nj, k);
+      append(out, "%.9g ", g.x[i]);
+      append(out, "%.9g 0\n", g.y[i]);
+    }
+  }
+  return out;
+}
+
+std::string vts_header(const grid::StructuredGrid& g) {
+  const std::string extent = "0 " + std::to_string(g.nj) + " 0 " + std::to_string(g.nk - 1) + " 0 0";
+  return "<?xml version=\"1.0\"?>\n"
+         "<VTKFile type=\"StructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+         "<StructuredGrid WholeExtent=\"" + extent + "\">\n<Piece Extent=\"" + extent + "\">\n";
+}
+
+std::string vts_footer(const grid::StructuredGrid& g) {
+  return "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n" +
+         vts_points(g) + "</DataArray>\n</Points>\n</Piece>\n</StructuredGrid>\n</VTKFile>\n";
+}
+
+// One point-data array, `components` values per point from `value(i, c)`.
+std::string vts_array(const grid::StructuredGrid& g, const char* name, int components,
+                      const std::function<double(int, int)>& value) {
+  std::string out = std::string("<DataArray type=\"Float64\" Name=\"") + name +
+                    "\" NumberOfComponents=\"" + std::to_string(components) +
+                    "\" format=\"ascii\">\n";
+  for (int k = 0; k < g.nk; ++k) {
+    for (int jj = 0; jj <= g.nj; ++jj) {
+      const int i = g.index(jj % g.nj, k);
+      for (int c = 0; c < components; ++c) append(out, "%.9g ", value(i, c));
+      out += '\n';
+    }
+  }
+  return out + "</DataArray>\n";
+}
+
+}  // namespace
+
+Json flow_summary(const FlowCase& c, const flow::SteadyResult& result, double wall_time_s) {
+  Json s = Json::object();
+  s["kind"] = "flow";
+  s["name"] = c.name;
+  s["status"] = "completed";
+  s["airfoil"] = c.airfoil_label;
+  s["mach"] = c.conditions.mach;
+  s["alpha_deg"] = c.conditions.alpha_rad * 180.0 / 3.14159265358979323846;
+  s["grid"] = {c.grid.nj, c.grid.nk};
+  s["cl"] = result.coefficients.cl;
+  s["cd"] = result.coefficients.cd;
+  s["cm"] = result.coefficients.cm;
+  s["moment_point"] = {c.settings.moment_x, c.settings.moment_y};
+  s["iterations"] = result.iterations;
+  s["residual_drop_orders"] = result.residual_drop_orders;
+  s["converged"] = result.converged;
+  s["wall_time_s"] = wall_time_s;
+  return s;
+}
+
+std::string flow_series_csv(const flow::SteadyResult& result) {
+  std::string out = "iteration,residual,cl,cd,cm\n";
+  for (const flow::IterationRecord& r : result.history) {
+    out += std::to_string(r.iteration);
+    append(out, ",%.10g", r.residual);
+    append(out, ",%.10g", r.coefficients.cl);
+    append(out, ",%.10g", r.coefficients.cd);
+    append(out, ",%.10g\n", r.coefficients.cm);
+  }
+  return out;
+}
+
+std::string surface_csv(const grid::StructuredGrid& g, const std::vector<double>& cp) {
+  std::string out = "x,y,cp\n";
+  for (int j = 0; j < g.nj; ++j) {
+    append(out, "%.10g", g.x[j]);
+    append(out, ",%.10g", g.y[j]);
+    append(out, ",%.10g\n", cp[j]);
+  }
+  return out;
+}
+
+std::string grid_vts(const grid::StructuredGrid& g) { return vts_header(g) + vts_footer(g); }
+
+std::string flow_vts(const grid::StructuredGrid& g, const flow::FlowState& state,
+                     const flow::FlowConditions& conditions) {
+  const double gamma = conditions.gamma, q_inf = 0.5 * conditions.mach * conditions.mach;
+  auto p_at = [&](int i) {
+    const double* q = &state.q[4 * i];
+    return (gamma - 1.0) * (q[3] - 0.5 * (q[1] * q[1] + q[2] * q[2]) / q[0]);
+  };
+  std::string out = vts_header(g) + "<PointData Scalars=\"density\" Vectors=\"velocity\">\n";
+  out += vts_array(g, "density", 1, [&](int i, int) { return state.q[4 * i]; });
+  out += vts_array(g, "velocity", 3, [&](int i, int c) {
+    return c < 2 ? state.q[4 * i + 1 + c] / state.q[4 * i] : 0.0;
+  });
+  out += vts_array(g, "pressure", 1, [&](int i, int) { return p_at(i); });
+  out += vts_array(g, "mach", 1, [&](int i, int) {
+    const double* q = &state.q[4 * i];
+    const double speed = std::hypot(q[1], q[2]) / q[0];
+    return speed / std::sqrt(gamma * p_at(i) / q[0]);
+  });
+  out += vts_array(g, "cp", 1, [&](int i, int) { return (p_at(i) - 1.0 / gamma) / q_inf; });
+  return out + "</PointData>\n" + vts_footer(g);
+}
+
+}  // namespace aeroel::api
