@@ -2,3 +2,8 @@ add_executable(bench_structure bench_structure.cc)
 target_link_libraries(bench_structure PRIVATE aeroel_api)
 add_test(NAME bench_structure COMMAND bench_structure 5)
 set_tests_properties(bench_structure PROPERTIES LABELS benchmark)
+
+add_executable(bench_flow bench_flow.cc)
+target_link_libraries(bench_flow PRIVATE aeroel_solver)
+add_test(NAME bench_flow COMMAND bench_flow)
+set_tests_properties(bench_flow PROPERTIES LABELS benchmark)

@@ -1,0 +1,73 @@
+// Benchmark of the steady Euler solver (one thread) on the default 148 x 51 O-grid around
+// NACA 0012 at M = 0.80, alpha = 1.25 deg:
+//   - microseconds per grid point per iteration, median of 5 timings of 100 iterations
+//     taken after a 50-iteration start;
+//   - wall time to drop the residual 8 orders from a freestream start, median of 3 runs.
+//
+//   build/bench/bench_flow
+//
+// Exits 1 above the foundation budgets of the flow issue: 0.2 us per point-iteration and
+// 3 s to converge 8 orders.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <numbers>
+#include <vector>
+
+#include "solver/flow/euler_solver.h"
+#include "solver/grid/ogrid.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+int main() {
+  using namespace aeroel;
+  const grid::StructuredGrid g = grid::make_ogrid(grid::naca4("0012"), grid::OGridSettings{});
+  const flow::FlowConditions conditions{0.8, 1.25 * std::numbers::pi / 180.0, 1.4};
+  flow::SteadySettings settings;
+  settings.residual_drop_orders = 8.0;
+
+  flow::EulerSolver solver(g, conditions, settings);
+  flow::FlowState state = solver.freestream_state();
+  for (int it = 1; it <= 50; ++it) solver.iterate(state, it, std::min(1.0, 0.1 + 0.018 * it));
+  std::vector<double> per_point;
+  for (int r = 0; r < 5; ++r) {
+    const auto t0 = Clock::now();
+    for (int it = 0; it < 100; ++it) solver.iterate(state, 51 + 100 * r + it);
+    per_point.push_back(seconds_since(t0) / 100.0 / g.size() * 1e6);
+  }
+  const double us = median(per_point);
+
+  std::vector<double> walls;
+  flow::SteadyResult result;
+  for (int r = 0; r < 3; ++r) {
+    flow::EulerSolver fresh(g, conditions, settings);
+    flow::FlowState s = fresh.freestream_state();
+    const auto t0 = Clock::now();
+    result = fresh.solve(s);
+    walls.push_back(seconds_since(t0));
+  }
+  const double wall = median(walls);
+  std::printf("grid %d x %d (%d points), NACA 0012, M = 0.80, alpha = 1.25 deg\n", g.nj, g.nk,
+              g.size());
+  std::printf("%.3f us per point-iteration (median of 5 x 100 iterations; budget 0.2)\n", us);
+  std::printf("%.2f s to drop %.1f orders in %d iterations (median of 3; budget 3 s): C_l %.4f, "
+              "C_d %.5f\n",
+              wall, result.residual_drop_orders, result.iterations, result.coefficients.cl,
+              result.coefficients.cd);
+  const bool ok = us <= 0.2 && wall <= 3.0 && result.converged;
+  std::printf("%s\n", ok ? "ok" : "OVER BUDGET");
+  return ok ? 0 : 1;
+}
