@@ -59,9 +59,9 @@ async function submit(bodyText) {
   out.textContent = "submitting…";
   const r = await api("/v1/cases", { method: "POST", headers: { "Content-Type": "application/json" }, body: bodyText });
   if (r.status === 202) {
+    watch(r.body.id);
     out.textContent = `queued as case ${r.body.id}`;
     await refreshCases();
-    watch(r.body.id);
   } else {
     out.className = "error";
     out.textContent = `${r.status}: ${problemText(r.body)}`;

@@ -12,3 +12,19 @@ target_include_directories(service_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(service_test PRIVATE AEROELD_BINARY="$<TARGET_FILE:aeroeld>"
                                                 AEROEL_BINARY="$<TARGET_FILE:aeroel>")
 add_dependencies(service_test aeroeld aeroel)
+
+# The Python client (clients/python, standard library only) against a real daemon.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME PythonClient
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python_client_test.py
+                   $<TARGET_FILE:aeroeld> ${PROJECT_SOURCE_DIR}/clients/python)
+  set_tests_properties(PythonClient PROPERTIES LABELS service TIMEOUT 300)
+
+  # The web page in Debian's headless Chromium (scripts/install-deps.sh installs it), driven
+  # over the DevTools pipe; the screenshot is a test artifact in the build tree.
+  add_test(NAME WebPage
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/web_page_test.py
+                   $<TARGET_FILE:aeroeld> ${CMAKE_BINARY_DIR}/artifacts/web-page.png)
+  set_tests_properties(WebPage PROPERTIES LABELS service TIMEOUT 300)
+endif()

@@ -1,0 +1,177 @@
+#!/usr/bin/env python3
+"""The web page in Debian's headless Chromium (issue 6, acceptance item 8): it submits a
+preset from the form, and the live plot gains points while the case runs.
+
+Chromium is driven over the DevTools protocol on a pipe (--remote-debugging-pipe: JSON
+messages separated by NUL on file descriptors 3 and 4), so the test needs nothing beyond
+Python's standard library and the chromium package.
+
+Usage: web_page_test.py AEROELD_BINARY SCREENSHOT.png"""
+
+import base64
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+import urllib.request
+
+DAEMON, SCREENSHOT = sys.argv[1], sys.argv[2]
+CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
+# cantilever-gravity with 50 elements: about 1.2 ms a step here, so 3000 steps run ~4 s,
+# and the plot gains a point every 10 steps: 301 in all.
+OVERRIDES = "members[0].elements=50\ntime.t_end_s=3\ntime.output_every=10"
+EXPECTED_POINTS = 301
+TIMEOUT_S = 120
+
+
+class DevTools:
+    def __init__(self, user_data_dir):
+        to_chrome_r, self.to_chrome = os.pipe()
+        self.from_chrome, from_chrome_w = os.pipe()
+
+        def child_fds():
+            os.dup2(to_chrome_r, 3)
+            os.dup2(from_chrome_w, 4)
+
+        self.process = subprocess.Popen(
+            [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+             "--no-first-run", "--disable-background-networking", "--disable-component-update",
+             "--disable-sync", "--remote-debugging-pipe", f"--user-data-dir={user_data_dir}",
+             "about:blank"],
+            preexec_fn=child_fds, close_fds=False,
+            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        os.close(to_chrome_r)
+        os.close(from_chrome_w)
+        self.buffer = b""
+        self.next_id = 0
+
+    def call(self, method, params=None, session=None, timeout=60):
+        self.next_id += 1
+        message = {"id": self.next_id, "method": method, "params": params or {}}
+        if session:
+            message["sessionId"] = session
+        os.write(self.to_chrome, json.dumps(message).encode() + b"\0")
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            while b"\0" in self.buffer:
+                raw, self.buffer = self.buffer.split(b"\0", 1)
+                reply = json.loads(raw)
+                if reply.get("id") == self.next_id:
+                    if "error" in reply:
+                        raise RuntimeError(f"{method}: {reply['error']}")
+                    return reply.get("result", {})
+            chunk = os.read(self.from_chrome, 1 << 20)
+            if not chunk:
+                raise RuntimeError("chromium closed the DevTools pipe")
+            self.buffer += chunk
+        raise TimeoutError(method)
+
+    def close(self):
+        try:
+            self.call("Browser.close", timeout=10)
+        except Exception:
+            pass
+        try:
+            self.process.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            self.process.kill()
+            self.process.wait()
+
+
+def main():
+    os.makedirs(os.path.dirname(os.path.abspath(SCREENSHOT)), exist_ok=True)
+    work = tempfile.mkdtemp(prefix="aeroel-web-")
+    daemon = subprocess.Popen([DAEMON, "--listen", "127.0.0.1:0", "--db",
+                               os.path.join(work, "aeroel.db")], stdout=subprocess.PIPE, text=True)
+    url = daemon.stdout.readline().split()[3]
+    browser = DevTools(os.path.join(work, "chromium-profile"))
+    try:
+        target = browser.call("Target.createTarget", {"url": url})["targetId"]
+        session = browser.call("Target.attachToTarget", {"targetId": target, "flatten": True})["sessionId"]
+        browser.call("Emulation.setDeviceMetricsOverride",
+                     {"width": 1280, "height": 1000, "deviceScaleFactor": 1, "mobile": False}, session)
+
+        def js(expression):
+            result = browser.call("Runtime.evaluate", {"expression": expression, "returnByValue": True}, session)
+            if "exceptionDetails" in result:
+                raise RuntimeError(f"{expression}: {result['exceptionDetails']}")
+            return result["result"].get("value")
+
+        def wait_for(expression, what):
+            deadline = time.monotonic() + TIMEOUT_S
+            while time.monotonic() < deadline:
+                if js(expression):
+                    return
+                time.sleep(0.1)
+            raise TimeoutError(what)
+
+        wait_for("document.querySelectorAll('#preset option').length === 3", "the preset list")
+        js("document.getElementById('preset').value = 'cantilever-gravity'")
+        # Type the overrides, then click the button, as a person would.
+        js("document.getElementById('overrides').focus()")
+        browser.call("Input.insertText", {"text": OVERRIDES}, session)
+        box = js("(() => { const r = document.getElementById('submit-preset').getBoundingClientRect();"
+                 " return [r.x + r.width / 2, r.y + r.height / 2]; })()")
+        for kind in ("mousePressed", "mouseReleased"):
+            browser.call("Input.dispatchMouseEvent", {"type": kind, "x": box[0], "y": box[1],
+                                                      "button": "left", "clickCount": 1}, session)
+        wait_for("/queued as case \\d+/.test(document.getElementById('submit-result').textContent)",
+                 "the submission")
+        wait_for("/^\\d+$/.test(document.getElementById('watch-id').textContent)", "the watched case")
+        case_id = int(js("document.getElementById('watch-id').textContent"))
+
+        # Watch the plot: the number of points drawn, and the case's status from the API.
+        readings = []
+        deadline = time.monotonic() + TIMEOUT_S
+        while time.monotonic() < deadline:
+            points = int(js("document.getElementById('plots').dataset.points"))
+            with urllib.request.urlopen(f"{url}v1/cases/{case_id}") as r:
+                status = json.load(r)["status"]
+            readings.append((points, status))
+            if status == "running" and 0 < points < EXPECTED_POINTS and len(readings) % 10 == 0:
+                shot = browser.call("Page.captureScreenshot", {"format": "png"}, session)
+                with open(SCREENSHOT.replace(".png", "-running.png"), "wb") as f:
+                    f.write(base64.b64decode(shot["data"]))
+            if status in ("succeeded", "failed", "cancelled") and points == EXPECTED_POINTS:
+                break
+            time.sleep(0.1)
+
+        wait_for("document.getElementById('watch-status').textContent === 'succeeded'", "the done event")
+        canvases = js("document.querySelectorAll('#plots canvas').length")
+        columns = js("[...document.querySelectorAll('#plots canvas')].map(c => c.dataset.column)")
+        shot = browser.call("Page.captureScreenshot", {"format": "png"}, session)
+        with open(SCREENSHOT, "wb") as f:
+            f.write(base64.b64decode(shot["data"]))
+
+        running = [p for p, s in readings if s == "running"]
+        growth = sum(1 for a, b in zip(running, running[1:]) if b > a)
+        print(f"case {case_id}: {len(readings)} readings, {len(running)} while running, "
+              f"points while running {running[:1]}..{running[-1:]}, grew {growth} times; "
+              f"final {readings[-1]}; plots {columns}; screenshot {SCREENSHOT}")
+        failures = []
+        if readings[-1] != (EXPECTED_POINTS, "succeeded"):
+            failures.append(f"final reading {readings[-1]}, expected ({EXPECTED_POINTS}, 'succeeded')")
+        # The plot grows while the case runs, not only at the end.
+        if growth < 3:
+            failures.append(f"the plot grew only {growth} times while the case ran")
+        if any(b < a for a, b in zip(readings, readings[1:]) if a[0] and b[0]):
+            failures.append("the number of points went down")
+        if columns != ["total_J", "energy_error_J"] or canvases != 2:
+            failures.append(f"plotted {columns}, expected total_J and energy_error_J")
+        if os.path.getsize(SCREENSHOT) < 10000:
+            failures.append("the screenshot is suspiciously small")
+        for f in failures:
+            print("FAIL:", f)
+        return 1 if failures else 0
+    finally:
+        browser.close()
+        daemon.terminate()
+        daemon.wait(timeout=30)
+        shutil.rmtree(work, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
