@@ -22,6 +22,7 @@ struct KindEntry {
 const KindEntry kKinds[] = {
     {StructureCase::kind,
      [](const Json& d) { return parse_kind<StructureCase>(d, parse_structure_case); }},
+    {FlowCase::kind, [](const Json& d) { return parse_kind<FlowCase>(d, parse_flow_case); }},
 };
 
 std::string valid_kinds_rule() {

@@ -1,7 +1,7 @@
 // A case file: a JSON object whose "kind" picks the parser of one case kind.
 //
-// Each kind lives in its own file (structure_case.h today; "flow" and "aeroelastic" come
-// with their issues). Adding one means that file, its alternative in CaseBody and its line
+// Each kind lives in its own file (structure_case.h, flow_case.h; "aeroelastic" comes with
+// its issue). Adding one means that file, its alternative in CaseBody and its line
 // in the kind table of case.cc.
 #pragma once
 
@@ -11,11 +11,12 @@
 #include <vector>
 
 #include "api/errors.h"
+#include "api/flow_case.h"
 #include "api/structure_case.h"
 
 namespace aeroel::api {
 
-using CaseBody = std::variant<StructureCase>;
+using CaseBody = std::variant<StructureCase, FlowCase>;
 
 struct Case {
   CaseBody body;

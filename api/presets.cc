@@ -48,6 +48,25 @@ const Preset kPresets[] = {
   "loads": [{"at_m": [6, 0], "fx_N": 8, "fy_N": 0, "moment_N_m": 80,
              "t_start_s": 0, "t_end_s": 2.5}]
 })"},
+    // AGARD-AR-211 test cases 1 and 2, on the default 148 x 51 O-grid.
+    {{"naca0012-subsonic", "Steady Euler, NACA 0012, M = 0.63, alpha = 2 deg, 148 x 51 O-grid"},
+     R"({
+  "kind": "flow",
+  "name": "naca0012-subsonic",
+  "airfoil": {"naca": "0012"},
+  "flow": {"mach": 0.63, "alpha_deg": 2.0},
+  "motion": {"type": "steady"}
+})"},
+    {{"naca0012-transonic",
+      "Steady Euler, NACA 0012, M = 0.80, alpha = 1.25 deg, 148 x 51 O-grid, two shocks"},
+     R"({
+  "kind": "flow",
+  "name": "naca0012-transonic",
+  "airfoil": {"naca": "0012"},
+  "flow": {"mach": 0.80, "alpha_deg": 1.25},
+  "motion": {"type": "steady"},
+  "numerics": {"residual_drop_orders": 8}
+})"},
 };
 
 }  // namespace

@@ -1,4 +1,5 @@
-// Built-in cases: the structural benchmarks of the method notes, section 7.
+// Built-in cases: the structural benchmarks of the method notes, section 7, and the steady
+// NACA 0012 flows of AGARD-AR-211.
 #pragma once
 
 #include <string_view>

@@ -6,6 +6,7 @@ add_library(aeroel_cli
   progress.cc
   run_case.cc
   run_structure.cc
+  run_flow.cc
   runner.cc
 )
 target_link_libraries(aeroel_cli PUBLIC aeroel_api)

@@ -29,6 +29,10 @@ class StoreSink : public RunSink {
     store_.put_file(id_, {"case.json", "application/json", api::pretty_json(filled)});
     last_flush_ = std::chrono::steady_clock::now();
   }
+  void file(const std::string& name, const std::string& content_type,
+            const std::string& content) override {
+    store_.put_file(id_, {name, content_type, content});
+  }
   void sample(long step, double t, const std::string& row) override {
     pending_.push_back({step, t, row});
     if (pending_.size() >= kFlushRows) flush();

@@ -35,6 +35,11 @@ class DirectorySink : public RunSink {
     series_->append(header);
   }
   void sample(long, double, const std::string& row) override { series_->append(row); }
+  void file(const std::string& name, const std::string&, const std::string& content) override {
+    write_file_atomically(dir_ / name, content);
+    files_.push_back(name);
+  }
+  const std::vector<std::string>& files() const { return files_; }
   bool progress(const Progress& p) override {
     progress_.report(p);
     return !(context_.stop_requested && context_.stop_requested());
@@ -51,12 +56,25 @@ class DirectorySink : public RunSink {
   RunContext& context_;
   ProgressReporter progress_;
   std::optional<StreamedFile> series_;
+  std::vector<std::string> files_;
 };
 
-void print_headline(std::ostream& out, const std::filesystem::path& dir, const api::Json& s) {
+void print_headline(std::ostream& out, const std::filesystem::path& dir, const api::Json& s,
+                    const std::vector<std::string>& files) {
+  out << "results in " << dir.string() << ": case.json, summary.json, series.csv";
+  for (const std::string& f : files) out << ", " << f;
+  out << "\n";
+  if (s["kind"] == "flow") {
+    out << "iterations " << s["iterations"].get<long>() << ", residual drop "
+        << format_g(s["residual_drop_orders"].get<double>(), "%.3g") << " orders, wall time "
+        << format_g(s["wall_time_s"].get<double>(), "%.3g") << " s: C_l "
+        << format_g(s["cl"].get<double>(), "%.5f") << ", C_d "
+        << format_g(s["cd"].get<double>(), "%.5f") << ", C_m "
+        << format_g(s["cm"].get<double>(), "%.5f") << "\n";
+    return;
+  }
   const api::Json& rel = s["energy"]["max_rel_error"];
-  out << "results in " << dir.string() << ": case.json, summary.json, series.csv\n"
-      << "steps " << s["steps"].get<long>() << ", wall time "
+  out << "steps " << s["steps"].get<long>() << ", wall time "
       << format_g(s["wall_time_s"].get<double>(), "%.3g") << " s, max relative energy error "
       << (rel.is_number() ? format_g(rel.get<double>(), "%.3g") : std::string("n/a")) << "\n";
 }
@@ -78,7 +96,7 @@ int run_case(const api::Case& c, const std::filesystem::path& dir, RunContext& c
     case RunStatus::Succeeded:
       break;
   }
-  print_headline(context.out, dir, outcome.summary);
+  print_headline(context.out, dir, outcome.summary, sink.files());
   return kExitOk;
 }
 

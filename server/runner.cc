@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <type_traits>
 
+#include "server/run_flow.h"
 #include "server/run_structure.h"
 
 namespace aeroel::server {
@@ -13,6 +14,8 @@ RunOutcome run(const api::Case& c, RunSink& sink) {
         using Body = std::decay_t<decltype(body)>;
         if constexpr (std::is_same_v<Body, api::StructureCase>) {
           return run_structure(body, sink);
+        } else if constexpr (std::is_same_v<Body, api::FlowCase>) {
+          return run_flow(body, sink);
         } else {
           static_assert(sizeof(Body) == 0, "run: a case kind has no runner");
         }

@@ -429,7 +429,8 @@ double EulerSolver::iterate(FlowState& s, int iteration, double dt_factor) {
   return std::sqrt(sum / count);
 }
 
-SteadyResult EulerSolver::solve(FlowState& s, const ProgressCallback& progress) {
+SteadyResult EulerSolver::solve(FlowState& s, const ProgressCallback& progress,
+                                const std::function<void(const SteadyResult&)>& on_iteration) {
   SteadyResult result;
   primitives(s);
   apply_boundaries(s, cl_);
@@ -445,6 +446,7 @@ SteadyResult EulerSolver::solve(FlowState& s, const ProgressCallback& progress) 
     result.iterations = it;
     result.coefficients = c;
     result.residual_drop_orders = res > 0.0 && first > 0.0 ? std::log10(first / res) : 0.0;
+    if (on_iteration) on_iteration(result);
     if (result.residual_drop_orders >= settings_.residual_drop_orders) {
       result.converged = true;
       break;

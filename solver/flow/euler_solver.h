@@ -16,6 +16,7 @@
 // The grid and its metrics are fixed parameters; the solver owns only scratch arrays.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "solver/flow/gas.h"
@@ -73,7 +74,10 @@ class EulerSolver {
 
   // Iterates to the residual drop or the iteration cap. Throws SolverError on divergence
   // (non-finite, negative density or pressure: iteration, cell and value).
-  SteadyResult solve(FlowState& state, const ProgressCallback& progress = {});
+  // `on_iteration`, if given, sees the result so far after every iteration (to stream the
+  // history).
+  SteadyResult solve(FlowState& state, const ProgressCallback& progress = {},
+                     const std::function<void(const SteadyResult&)>& on_iteration = {});
 
   // The residual R (per unit J^-1) at every interior point, 4 per point; zero at the
   // boundary rows. For freestream-preservation tests.

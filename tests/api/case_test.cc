@@ -94,7 +94,7 @@ TEST(CaseTest, EveryRuleIsReportedWithPathAndRule) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const std::vector<RuleCase> rules = {
       {"kind", 3, "kind", "must be a string"},
-      {"kind", "fluid", "kind", "unknown kind; valid kinds: structure"},
+      {"kind", "fluid", "kind", "unknown kind; valid kinds: structure, flow"},
       {"name", 7, "name", "must be a string"},
       {"name", "../etc", "name",
        "must be 1 to 64 of the characters A-Z a-z 0-9 . _ - and not start with ."},
@@ -306,7 +306,10 @@ TEST(CaseTest, DefaultsAreFilledIn) {
 
 TEST(CaseTest, FilledCaseRoundTripsExactly) {
   std::vector<Json> documents = {frame_case()};
-  for (const PresetInfo& p : presets()) documents.push_back(preset(p.name).value());
+  for (const PresetInfo& p : presets()) {
+    const Json document = preset(p.name).value();
+    if (document["kind"] == "structure") documents.push_back(document);
+  }
   for (const Json& document : documents) {
     const Json filled = structure_of(document).filled;
     const StructureCase again = structure_of(Json::parse(pretty_json(filled)));
@@ -381,13 +384,19 @@ TEST(PresetTest, EveryPresetValidates) {
     const Result<Case> c = parse_case(document.value());
     ASSERT_TRUE(c.ok()) << to_string(c.errors().front());
     EXPECT_EQ(c.value().name(), p.name);
-    EXPECT_EQ(c.value().kind(), "structure");
+    EXPECT_EQ(c.value().kind(), document.value()["kind"].get<std::string>());
+    // Every preset's filled case re-parses to itself, whatever its kind.
+    const Result<Case> again = parse_case(c.value().filled());
+    ASSERT_TRUE(again.ok());
+    EXPECT_EQ(again.value().filled().dump(), c.value().filled().dump());
   }
-  EXPECT_EQ(names, (std::set<std::string>{"cantilever-gravity", "free-chain", "flying-beam"}));
+  EXPECT_EQ(names, (std::set<std::string>{"cantilever-gravity", "free-chain", "flying-beam",
+                                          "naca0012-subsonic", "naca0012-transonic"}));
   const Result<Json> unknown = preset("pendulum");
   ASSERT_FALSE(unknown.ok());
   EXPECT_EQ(unknown.errors()[0].rule,
-            "unknown preset; valid presets: cantilever-gravity, free-chain, flying-beam");
+            "unknown preset; valid presets: cantilever-gravity, free-chain, flying-beam, "
+            "naca0012-subsonic, naca0012-transonic");
 }
 
 TEST(PresetTest, PresetsMatchTheMethodNotes) {
@@ -416,13 +425,18 @@ std::set<std::string> keys_of(const Json& object) {
 }
 
 // Walks the filled case and the schema together: at every object, the schema's properties
-// are exactly the keys the parser wrote, and a key is required by one iff by the other.
-void expect_schema_matches(const Json& schema, const Json& filled, const std::string& pointer) {
+// are exactly the keys the parser wrote, and a key is required by one iff by the other
+// (`whole` is the complete filled case, to try removing each key). Keys required by the
+// schema's "oneOf" alternative that the case uses (airfoil: naca or coordinates) count as
+// required.
+void expect_schema_matches(const Json& schema, const Json& filled, const std::string& pointer,
+                           const Json& whole) {
   SCOPED_TRACE(pointer.empty() ? "/" : pointer);
   if (filled.is_array() && !filled.empty() && filled[0].is_object()) {
     ASSERT_TRUE(schema.contains("items"));
     for (std::size_t i = 0; i < filled.size(); ++i) {
-      expect_schema_matches(schema.at("items"), filled[i], pointer + "/" + std::to_string(i));
+      expect_schema_matches(schema.at("items"), filled[i], pointer + "/" + std::to_string(i),
+                            whole);
     }
     return;
   }
@@ -430,17 +444,24 @@ void expect_schema_matches(const Json& schema, const Json& filled, const std::st
   ASSERT_TRUE(schema.contains("properties"));
   const Json& properties = schema.at("properties");
   EXPECT_EQ(schema.value("additionalProperties", true), false);
-  EXPECT_EQ(keys_of(properties), keys_of(filled));
-  const std::set<std::string> required =
+  std::set<std::string> required =
       schema.value("required", Json::array()).get<std::set<std::string>>();
-  const Json whole = structure_of(frame_case()).filled;
+  std::set<std::string> expected_properties = keys_of(filled);
+  for (const Json& alternative : schema.value("oneOf", Json::array())) {
+    const auto keys = alternative.value("required", Json::array()).get<std::set<std::string>>();
+    const bool used = std::all_of(keys.begin(), keys.end(),
+                                  [&](const std::string& k) { return filled.contains(k); });
+    if (used) required.insert(keys.begin(), keys.end());
+    expected_properties.insert(keys.begin(), keys.end());  // the alternative not taken
+  }
+  EXPECT_EQ(keys_of(properties), expected_properties);
   for (auto it = filled.begin(); it != filled.end(); ++it) {
     if (!properties.contains(it.key())) continue;
     const Json& property = properties.at(it.key());
     EXPECT_FALSE(property.value("description", "").empty()) << it.key();
     const std::string child = pointer + "/" + it.key();
     EXPECT_EQ(parse_case(without(whole, child)).ok(), required.count(it.key()) == 0) << child;
-    expect_schema_matches(property, it.value(), child);
+    expect_schema_matches(property, it.value(), child, whole);
   }
 }
 
@@ -460,7 +481,17 @@ TEST(SchemaTest, StructurePropertiesAreThoseTheParserAccepts) {
   const Json& structure = schema_json()["$defs"]["structure_case"];
   const Json filled = structure_of(frame_case()).filled;
   EXPECT_EQ(keys_of(structure["properties"]), keys_of(filled));
-  expect_schema_matches(structure, filled, "");
+  expect_schema_matches(structure, filled, "", filled);
+}
+
+TEST(SchemaTest, FlowPropertiesAreThoseTheParserAccepts) {
+  const Json& flow = schema_json()["$defs"]["flow_case"];
+  for (const char* name : {"naca0012-subsonic", "naca0012-transonic"}) {
+    SCOPED_TRACE(name);
+    const Json filled = parse_case(preset(name).value()).value().filled();
+    EXPECT_EQ(keys_of(flow["properties"]), keys_of(filled));
+    expect_schema_matches(flow, filled, "", filled);
+  }
 }
 
 }  // namespace

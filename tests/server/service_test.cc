@@ -495,7 +495,7 @@ TEST_F(ServiceTest, ServesPresetsSchemaOpenApiMetricsAndThePage) {
   Daemon d(db());
   auto c = d.client();
   const Json presets = get(c, "/v1/presets").body;
-  ASSERT_EQ(presets["presets"].size(), 3u);
+  ASSERT_EQ(presets["presets"].size(), 5u);
   EXPECT_EQ(get(c, "/v1/presets/free-chain").body["name"], "free-chain");
   EXPECT_EQ(get(c, "/v1/schema").body["$id"], "urn:aeroel:case");
   const Json openapi = get(c, "/v1/openapi.json").body;
