@@ -1,5 +1,8 @@
 #include "server/case_workers.h"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <iostream>
 
@@ -16,6 +19,7 @@ constexpr std::size_t kFlushRows = 256;
 // An idle worker looks at the queue this often even if nobody wakes it (a case queued by
 // another process on the same database, a missed wake).
 constexpr auto kPollInterval = std::chrono::seconds(1);
+constexpr int kWorkerNice = 10;
 
 // The daemon's sink: series rows and progress to the store, batched.
 class StoreSink : public RunSink {
@@ -112,6 +116,9 @@ void CaseWorkers::stop() {
 }
 
 void CaseWorkers::loop() {
+  // Linux nices threads one by one: the solver yields the cores to the HTTP threads, so
+  // the API and the streams stay responsive however long the runs are.
+  setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), kWorkerNice);
   ++alive_;
   while (!stopping_) {
     std::optional<db::CaseRecord> job;

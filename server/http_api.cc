@@ -10,6 +10,7 @@
 
 #include "api/case.h"
 #include "api/case_schema.h"
+#include "api/flow_case.h"
 #include "api/json_text.h"
 #include "api/overrides.h"
 #include "api/presets.h"
@@ -158,6 +159,12 @@ CaseSize size_of(const api::Case& c) {
           return {std::lround(body.options.t_end / body.options.dt),
                   static_cast<long>(body.model.nodes.size()), "time.t_end_s",
                   body.options.t_end, "members"};
+        } else if constexpr (std::is_same_v<Body, api::FlowCase>) {
+          // A steady case's "steps" are its iterations.
+          return {static_cast<long>(body.settings.max_iterations),
+                  static_cast<long>(body.grid.nj) * body.grid.nk,
+                  "numerics.max_iterations", body.settings.max_iterations,
+                  "grid.points_around"};
         } else {
           static_assert(sizeof(Body) == 0, "size_of: a case kind has no limits");
         }

@@ -13,6 +13,15 @@ target_compile_definitions(service_test PRIVATE AEROELD_BINARY="$<TARGET_FILE:ae
                                                 AEROEL_BINARY="$<TARGET_FILE:aeroel>")
 add_dependencies(service_test aeroeld aeroel)
 
+add_executable(service_stream_test service_stream_test.cc)
+target_link_libraries(service_stream_test PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json
+                                                  GTest::gtest GTest::gtest_main)
+target_include_directories(service_stream_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(service_stream_test PRIVATE AEROELD_BINARY="$<TARGET_FILE:aeroeld>")
+add_dependencies(service_stream_test aeroeld)
+gtest_discover_tests(service_stream_test
+                     PROPERTIES LABELS service RUN_SERIAL TRUE DISCOVERY_TIMEOUT 60)
+
 # The Python client (clients/python, standard library only) against a real daemon.
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)

@@ -201,4 +201,17 @@ inline bool stream_events(const Daemon& d, long id, const std::string& last_even
   return static_cast<bool>(r) || !keep;
 }
 
+// The cantilever-gravity preset with 50 elements: about 1.2 ms per step on this 2-core
+// machine when idle, so `t_end_s = 1` (1000 steps) runs about 1.2 s, longer under load.
+// A case of about `t_end_s` * 1.2 s of work, sampled every `every` steps.
+inline std::string slow_case(double t_end_s, int every = 10, const std::string& name = "slow") {
+  Json body = {{"preset", "cantilever-gravity"},
+               {"overrides",
+                {{"name", name},
+                 {"members[0].elements", 50},
+                 {"time.t_end_s", t_end_s},
+                 {"time.output_every", every}}}};
+  return body.dump();
+}
+
 }  // namespace aeroel::testing

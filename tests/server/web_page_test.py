@@ -108,7 +108,8 @@ def main():
                 time.sleep(0.1)
             raise TimeoutError(what)
 
-        wait_for("document.querySelectorAll('#preset option').length === 3", "the preset list")
+        wait_for("[...document.querySelectorAll('#preset option')].some(o => o.value === 'cantilever-gravity')",
+                 "the preset list")
         js("document.getElementById('preset').value = 'cantilever-gravity'")
         # Type the overrides, then click the button, as a person would.
         js("document.getElementById('overrides').focus()")
