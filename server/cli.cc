@@ -1,5 +1,6 @@
 #include "server/cli.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -9,9 +10,11 @@
 
 #include "api/case.h"
 #include "api/case_schema.h"
+#include "api/flow_results.h"
 #include "api/json_text.h"
 #include "api/overrides.h"
 #include "api/presets.h"
+#include "server/output_files.h"
 
 namespace aeroel::server {
 
@@ -81,24 +84,58 @@ std::optional<std::string> parse_run_arguments(const std::vector<std::string>& a
   return std::nullopt;
 }
 
+// The case named by the arguments (a file or a preset, with the --set overrides applied),
+// validated.
+api::Result<api::Case> load_case(const RunArguments& run) {
+  api::Result<api::Json> document =
+      run.preset ? api::preset(*run.preset) : read_case_file(*run.case_path);
+  if (!document.ok()) return document.errors();
+  api::Errors errors;
+  for (const std::string& assignment : run.assignments) {
+    if (auto e = api::apply_assignment(document.value(), assignment)) errors.push_back(*e);
+  }
+  if (!errors.empty()) return errors;
+  return api::parse_case(document.value());
+}
+
+std::filesystem::path output_dir(const RunArguments& run, const api::Case& c) {
+  return run.out_dir ? std::filesystem::path(*run.out_dir)
+                     : std::filesystem::path("out") / c.name();
+}
+
 int command_run(const std::vector<std::string>& args, RunContext& context) {
   RunArguments run;
   if (const auto problem = parse_run_arguments(args, run)) {
     return usage_error(context.err, *problem);
   }
-  api::Result<api::Json> document =
-      run.preset ? api::preset(*run.preset) : read_case_file(*run.case_path);
-  if (!document.ok()) return print_errors(context.err, document.errors());
-  api::Errors errors;
-  for (const std::string& assignment : run.assignments) {
-    if (auto e = api::apply_assignment(document.value(), assignment)) errors.push_back(*e);
-  }
-  if (!errors.empty()) return print_errors(context.err, errors);
-  const api::Result<api::Case> c = api::parse_case(document.value());
+  const api::Result<api::Case> c = load_case(run);
   if (!c.ok()) return print_errors(context.err, c.errors());
-  const std::filesystem::path dir = run.out_dir ? std::filesystem::path(*run.out_dir)
-                                                : std::filesystem::path("out") / c.value().name();
-  return run_case(c.value(), dir, context);
+  return run_case(c.value(), output_dir(run, c.value()), context);
+}
+
+// Writes the O-grid of a flow case as DIR/grid.vts, without solving.
+int command_grid(const std::vector<std::string>& args, RunContext& context) {
+  RunArguments run;
+  if (const auto problem = parse_run_arguments(args, run)) {
+    return usage_error(context.err, *problem);
+  }
+  const api::Result<api::Case> c = load_case(run);
+  if (!c.ok()) return print_errors(context.err, c.errors());
+  const auto* flow = std::get_if<api::FlowCase>(&c.value().body);
+  if (!flow) {
+    return print_errors(context.err, {api::FieldError{"kind", std::string(c.value().kind()),
+                                                      "grid needs a case of kind flow"}});
+  }
+  const grid::StructuredGrid g = grid::make_ogrid(flow->airfoil(), flow->grid);
+  const grid::Metrics m = grid::compute_metrics(g);
+  const double min_area = *std::min_element(m.jac_inv.begin(), m.jac_inv.end());
+  const std::filesystem::path dir = output_dir(run, c.value());
+  std::filesystem::create_directories(dir);
+  write_file_atomically(dir / "grid.vts", api::grid_vts(g));
+  context.out << "grid " << g.nj << " x " << g.nk << " around " << flow->airfoil_label
+              << ", smallest cell area J^-1 " << min_area << " chord^2: " << (dir / "grid.vts").string()
+              << "\n";
+  return min_area > 0.0 ? kExitOk : kExitSolver;
 }
 
 int command_validate(const std::vector<std::string>& args, RunContext& context) {
@@ -144,8 +181,11 @@ std::string usage() {
          "  run CASE.json [--out DIR] [--set PATH=VALUE ...]\n"
          "  run --preset NAME [--out DIR] [--set PATH=VALUE ...]\n"
          "                      validate and run a case; DIR (default out/<name>) receives\n"
-         "                      case.json, series.csv and summary.json\n"
+         "                      case.json, series.csv, summary.json and, for a flow case,\n"
+         "                      surface.csv, grid.vts and flow.vts\n"
          "  validate CASE.json  check a case and list every violated rule\n"
+         "  grid CASE.json [--out DIR] [--set ...], grid --preset NAME ...\n"
+         "                      write the O-grid of a flow case as DIR/grid.vts\n"
          "  presets             list the built-in cases\n"
          "  preset NAME         print a built-in case\n"
          "  schema              print the JSON Schema of case files\n"
@@ -170,6 +210,7 @@ int run_cli(const std::vector<std::string>& args, RunContext& context) {
   try {
     if (command == "run") return command_run(args, context);
     if (command == "validate") return command_validate(args, context);
+    if (command == "grid") return command_grid(args, context);
     if (command == "presets") return command_presets(args, context);
     if (command == "preset") return command_preset(args, context);
     if (command == "schema") return command_schema(args, context);

@@ -2,3 +2,10 @@ aeroel_test(case_test unit case_test.cc LIBS aeroel_api)
 aeroel_test(structure_results_test unit structure_results_test.cc LIBS aeroel_api)
 aeroel_test(preset_energy_test verification preset_energy_test.cc LIBS aeroel_api)
 aeroel_test(flow_case_test unit flow_case_test.cc LIBS aeroel_api)
+
+# The command line's flow outputs, read back by an independent XML parser (check_vts.py).
+# 300 iterations are enough for a flow field with shocks forming; the check is of the file.
+add_test(NAME FlowOutputs.VtkFilesParseStrictly
+  COMMAND sh -c "rm -rf flow_outputs && $<TARGET_FILE:aeroel> run --preset naca0012-transonic --set numerics.max_iterations=300 --out flow_outputs >/dev/null 2>&1; test -f flow_outputs/summary.json && test -f flow_outputs/surface.csv && python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_vts.py flow_outputs/flow.vts density velocity pressure mach cp && python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_vts.py flow_outputs/grid.vts && $<TARGET_FILE:aeroel> grid --preset naca0012-subsonic --out grid_only >/dev/null && python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_vts.py grid_only/grid.vts"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(FlowOutputs.VtkFilesParseStrictly PROPERTIES LABELS service)
