@@ -56,5 +56,24 @@ TEST(Freestream, UniformFlowHasZeroResidual) {
   }
 }
 
+TEST(Divergence, StopsWithIterationCellAndValue) {
+  // dt_ref = 50 with no start-up ramp is far beyond the scheme's reach at the trailing edge:
+  // the run must stop with where it failed, never return a garbage solution.
+  SteadySettings settings;
+  settings.dt_ref = 50.0;
+  settings.startup_iterations = 0;
+  const grid::StructuredGrid g = grid::make_ogrid(grid::naca4("0012"), grid::OGridSettings{});
+  EulerSolver solver(g, FlowConditions{0.8, 0.02, 1.4}, settings);
+  FlowState state = solver.freestream_state();
+  try {
+    solver.solve(state);
+    FAIL() << "expected divergence";
+  } catch (const SolverError& e) {
+    EXPECT_GE(e.step(), 1);
+    EXPECT_NE(std::string(e.what()).find("flow diverged at cell (j, k) = ("), std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace aeroel::flow
