@@ -157,14 +157,19 @@ void CaseWorkers::run_one(const db::CaseRecord& record) {
   if (record.cancel_requested || store_.cancel_requested(record.id)) cancel_flag->store(true);
 
   const auto start = std::chrono::steady_clock::now();
-  std::string status;
+  // The metrics first, so that whoever sees the case finished also sees it counted.
+  const auto finish = [&](const std::string& status, const std::optional<std::string>& summary,
+                          const std::optional<std::string>& error) {
+    metrics_.record_run(
+        status, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    store_.finish_case(record.id, status, summary, error);
+  };
   try {
     const api::Result<api::Case> c = api::parse_case_text(record.case_json);
     if (!c.ok()) {
       // The case was validated before it was stored; this is a bug or a foreign database.
-      status = "failed";
-      store_.finish_case(record.id, status, std::nullopt,
-                         "stored case no longer valid: " + api::to_string(c.errors().front()));
+      finish("failed", std::nullopt,
+             "stored case no longer valid: " + api::to_string(c.errors().front()));
     } else {
       StoreSink sink(store_, hub_, record.id, [&] { return !cancel_flag->load(); });
       const RunOutcome outcome = run(c.value(), sink);
@@ -173,29 +178,20 @@ void CaseWorkers::run_one(const db::CaseRecord& record) {
           !store_.cancel_requested(record.id)) {
         // Shutdown, not a user's cancel: the case runs again at the next start.
         store_.requeue(record.id);
-        status = "requeued";
       } else {
-        status = status_name(outcome.status);
         const std::string summary = api::pretty_json(outcome.summary);
         store_.put_file(record.id, {"summary.json", "application/json", summary});
-        store_.finish_case(record.id, status, summary,
-                           outcome.error.empty() ? std::nullopt
-                                                 : std::optional<std::string>(outcome.error));
+        finish(status_name(outcome.status), summary,
+               outcome.error.empty() ? std::nullopt : std::optional<std::string>(outcome.error));
       }
     }
   } catch (const std::exception& e) {
-    status = "failed";
     try {
-      store_.finish_case(record.id, status, std::nullopt, std::string("internal: ") + e.what());
+      finish("failed", std::nullopt, std::string("internal: ") + e.what());
     } catch (const std::exception& again) {
       std::cerr << "aeroeld: case " << record.id << " failed and cannot be recorded: "
                 << again.what() << "\n";
     }
-  }
-  if (status != "requeued") {
-    metrics_.record_run(status, std::chrono::duration<double>(
-                                    std::chrono::steady_clock::now() - start)
-                                    .count());
   }
   std::lock_guard lock(mutex_);
   cancel_flags_.erase(record.id);

@@ -29,7 +29,6 @@ using api::Json;
 
 constexpr const char* kProblemType = "application/problem+json";
 constexpr const char* kJsonType = "application/json";
-constexpr auto kHeartbeat = std::chrono::seconds(15);
 // A stream re-checks its socket at least this often while nothing happens, so a client that
 // went away frees its thread within a second.
 constexpr auto kStreamPoll = std::chrono::milliseconds(1000);
@@ -505,7 +504,9 @@ void get_events(Service& s, const httplib::Request& req, httplib::Response& res)
             return false;
           }
           const auto now = std::chrono::steady_clock::now();
-          if (out.empty() && now - stream->last_write >= kHeartbeat) out = ": heartbeat\n\n";
+          if (out.empty() && now - stream->last_write >= std::chrono::seconds(s.config.heartbeat_s)) {
+            out = ": heartbeat\n\n";
+          }
           if (!out.empty()) {
             if (!sink.write(out.data(), out.size())) return false;
             stream->last_write = now;

@@ -67,6 +67,8 @@ const std::vector<Option>& options() {
        [](ServiceConfig& c, const std::string& v) { return parse_int(v, 1, c.max_subscribers); }},
       {"--http-threads", "AEROELD_HTTP_THREADS", "HTTP threads (default max-subscribers + 16)",
        [](ServiceConfig& c, const std::string& v) { return parse_int(v, 1, c.http_threads); }},
+      {"--heartbeat-s", "AEROELD_HEARTBEAT_S", "seconds between heartbeats of an idle event stream (default 15)",
+       [](ServiceConfig& c, const std::string& v) { return parse_int(v, 1, c.heartbeat_s); }},
       {"--web-dir", "AEROELD_WEB_DIR", "serve the web page from this folder (development)",
        [](ServiceConfig& c, const std::string& v) -> std::optional<std::string> {
          c.web_dir = v;

@@ -23,6 +23,7 @@ struct ServiceConfig {
   long max_queue = 100;         // queued cases; above it POST answers 503
   int max_subscribers = 32;     // open event streams
   int http_threads = 0;         // 0: max_subscribers + 16, so streams never starve requests
+  int heartbeat_s = 15;         // comment line on an idle event stream, for proxies' timeouts
   std::string web_dir;          // serve the page from here instead of the embedded copy
 };
 

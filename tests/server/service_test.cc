@@ -12,6 +12,7 @@
 #include <mutex>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -393,6 +394,57 @@ TEST_F(ServiceTest, FullQueueAnswers503WithRetryAfter) {
   EXPECT_EQ(header(r, "Retry-After"), "30");
   EXPECT_EQ(r.body["status"], 503);
   EXPECT_EQ(get(c, "/v1/cases").body["cases"].size(), 3u);
+  del(c, "/v1/cases/" + std::to_string(running));
+}
+
+// An idle stream gets a heartbeat comment (every --heartbeat-s, 15 s by default; 1 s here),
+// the number of open streams is capped (503 above it), and a closed stream is counted out.
+TEST_F(ServiceTest, IdleStreamsGetHeartbeatsAndStreamsAreCapped) {
+  Daemon d(db(), {"--workers", "1", "--heartbeat-s", "1", "--max-subscribers", "2"});
+  auto c = d.client();
+  const long running = submit(c, slow_case(60.0));
+  ASSERT_TRUE(wait_until([&] { return status_of(c, running) == "running"; }));
+  const long waiting = submit(c, slow_case(1.0));  // queued behind it: an idle stream
+
+  std::atomic<bool> close{false};
+  std::atomic<int> open_streams{0};
+  std::atomic<double> heartbeat_after_s{-1.0};
+  const auto stream = [&](long id, bool watch_heartbeat) {
+    httplib::Client sc = d.client();
+    const auto start = steady_clock::now();
+    bool counted = false;
+    std::string text;
+    sc.Get("/v1/cases/" + std::to_string(id) + "/events", [&](const char* data, std::size_t n) {
+      text.append(data, n);
+      if (!counted && text.find("event: status") != std::string::npos) {
+        counted = true;
+        ++open_streams;
+      }
+      if (watch_heartbeat && heartbeat_after_s < 0 &&
+          text.find(": heartbeat") != std::string::npos) {
+        heartbeat_after_s =
+            std::chrono::duration<double>(steady_clock::now() - start).count();
+      }
+      return !close.load();
+    });
+  };
+  std::thread busy(stream, running, false);
+  std::thread idle(stream, waiting, true);
+  ASSERT_TRUE(wait_until([&] { return open_streams == 2; }, std::chrono::seconds(30)));
+  const Reply third = get(c, "/v1/cases/" + std::to_string(running) + "/events");
+  EXPECT_EQ(third.status, 503);
+  EXPECT_EQ(header(third, "Retry-After"), "5");
+  ASSERT_TRUE(wait_until([&] { return heartbeat_after_s >= 0; }, std::chrono::seconds(30)));
+  // One heartbeat period plus the stream's 1 s poll, with room for a loaded machine.
+  std::cout << "first heartbeat " << heartbeat_after_s << " s after connecting\n";
+  EXPECT_LT(heartbeat_after_s, 5.0);
+  EXPECT_EQ(status_of(c, waiting), "queued");  // no sample could have kept it busy
+  close = true;
+  busy.join();
+  idle.join();
+  EXPECT_TRUE(wait_until([&] {
+    return get(c, "/metrics").text.find("aeroel_sse_subscribers 0\n") != std::string::npos;
+  }, std::chrono::seconds(30)));
   del(c, "/v1/cases/" + std::to_string(running));
 }
 
