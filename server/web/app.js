@@ -133,21 +133,27 @@ async function refreshHealth() {
 // ------------------------------------------------------------------ live plot
 
 // Which columns to draw, from what the series has: the aeroelastic history (alpha, and the
-// lift and moment coefficients) when present, the energy balance of a structure case else.
+// lift and moment coefficients) when present; the convergence of a steady flow case
+// (residual, on a log scale, and cl against the iteration); the energy balance of a
+// structure case else.
 function chooseColumns(columns) {
-  const x = ["t_s", "t"].find((c) => columns.includes(c)) || "step";
-  const preferred = [["alpha_deg", "alpha"], ["cl"], ["cm"], ["h"], ["total_J"], ["energy_error_J"]];
-  let ys = [];
-  for (const group of preferred) {
-    const found = group.find((c) => columns.includes(c));
-    if (found) ys.push(found);
+  const x = ["t_s", "t", "iteration", "step"].find((c) => columns.includes(c));
+  const has = (c) => columns.includes(c);
+  let ys;
+  if (has("alpha_deg") || has("alpha")) {
+    ys = [has("alpha_deg") ? "alpha_deg" : "alpha", "cl", "cm", "h"].filter(has);
+  } else if (has("residual")) {
+    ys = ["residual", "cl", "cm"].filter(has);
+  } else if (has("total_J")) {
+    ys = ["total_J", "energy_error_J"].filter(has);
+  } else {
+    ys = columns.filter((c) => c !== x && c !== "step").slice(0, 2);
   }
-  if (ys.some((c) => ["alpha_deg", "alpha", "cl", "cm", "h"].includes(c))) {
-    ys = ys.filter((c) => !c.endsWith("_J"));
-  }
-  if (ys.length === 0) ys = columns.filter((c) => c !== x && c !== "step").slice(0, 2);
   return { x, ys };
 }
+
+// Residuals span orders of magnitude: they are drawn as log10.
+const logColumns = new Set(["residual"]);
 
 function setupPlots(columns) {
   const { x, ys } = chooseColumns(columns);
@@ -159,7 +165,7 @@ function setupPlots(columns) {
     const canvas = document.createElement("canvas");
     canvas.dataset.column = y;
     const caption = document.createElement("figcaption");
-    caption.textContent = `${y} against ${x}`;
+    caption.textContent = `${logColumns.has(y) ? "log10 " : ""}${y} against ${x}`;
     figure.append(canvas, caption);
     plots.appendChild(figure);
   }
@@ -179,7 +185,8 @@ function drawPlot(canvas, column) {
   const g = canvas.getContext("2d");
   g.scale(ratio, ratio);
   g.clearRect(0, 0, width, height);
-  const pts = series.points.filter((p) => Number.isFinite(p.y[column]));
+  const value = logColumns.has(column) ? (p) => Math.log10(p.y[column]) : (p) => p.y[column];
+  const pts = series.points.filter((p) => Number.isFinite(value(p)));
   const left = 70, right = 10, top = 10, bottom = 28;
   g.strokeStyle = "#d6dbe1";
   g.strokeRect(left, top, width - left - right, height - top - bottom);
@@ -187,7 +194,7 @@ function drawPlot(canvas, column) {
   let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
   for (const p of pts) {
     x0 = Math.min(x0, p.x); x1 = Math.max(x1, p.x);
-    y0 = Math.min(y0, p.y[column]); y1 = Math.max(y1, p.y[column]);
+    y0 = Math.min(y0, value(p)); y1 = Math.max(y1, value(p));
   }
   if (x1 === x0) x1 = x0 + 1;
   if (y1 === y0) { const pad = Math.abs(y0) * 1e-6 || 1e-12; y0 -= pad; y1 += pad; }
@@ -203,7 +210,7 @@ function drawPlot(canvas, column) {
   g.strokeStyle = "#1f6feb";
   g.lineWidth = 1.5;
   g.beginPath();
-  pts.forEach((p, i) => (i === 0 ? g.moveTo(sx(p.x), sy(p.y[column])) : g.lineTo(sx(p.x), sy(p.y[column]))));
+  pts.forEach((p, i) => (i === 0 ? g.moveTo(sx(p.x), sy(value(p))) : g.lineTo(sx(p.x), sy(value(p)))));
   g.stroke();
 }
 
