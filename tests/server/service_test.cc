@@ -277,9 +277,21 @@ TEST_F(ServiceTest, SigtermRequeuesRunningCasesAndExitsZero) {
     auto c = d.client();
     id = submit(c, slow_case(2.0, 10, "term"));
     ASSERT_TRUE(wait_until([&] { return case_of(c, id)["progress"] > 0.05; }));
+    // An open event stream must not hold the daemon up: it is ended, not waited for.
+    std::atomic<int> samples{0};
+    std::thread watcher([&] {
+      stream_events(d, id, "", [&](const Event& e) {
+        samples += e.event == "sample";
+        return true;
+      });
+    });
+    ASSERT_TRUE(wait_until([&] { return samples > 0; }));
     const auto start = steady_clock::now();
     EXPECT_EQ(d.stop(), 0);
-    EXPECT_LT(std::chrono::duration<double>(steady_clock::now() - start).count(), 10.0);
+    const double stop_s = std::chrono::duration<double>(steady_clock::now() - start).count();
+    std::cout << "SIGTERM to exit: " << stop_s << " s\n";
+    EXPECT_LT(stop_s, 10.0);
+    watcher.join();
   }
   Daemon d(db());
   auto c = d.client();
