@@ -3,8 +3,9 @@
 # Idempotent: with everything present it changes nothing and touches no network.
 set -euo pipefail
 
-# python3 runs the client tests; chromium is the headless browser of the web page test.
-packages=(g++ cmake pkg-config libeigen3-dev libcpp-httplib-dev nlohmann-json3-dev
+# make: cmake's generator (a minimal Debian has none). python3 runs the client tests;
+# chromium is the headless browser of the web page test.
+packages=(g++ make cmake pkg-config libeigen3-dev libcpp-httplib-dev nlohmann-json3-dev
           libsqlite3-dev libgtest-dev python3 chromium)
 
 missing=()
