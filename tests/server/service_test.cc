@@ -292,6 +292,9 @@ TEST_F(ServiceTest, SigtermRequeuesRunningCasesAndExitsZero) {
     std::cout << "SIGTERM to exit: " << stop_s << " s\n";
     EXPECT_LT(stop_s, 10.0);
     watcher.join();
+    // Closed cleanly: the last connection checkpointed the WAL into the database and
+    // removed it.
+    EXPECT_FALSE(fs::exists(db().string() + "-wal"));
   }
   Daemon d(db());
   auto c = d.client();
