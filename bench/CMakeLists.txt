@@ -1,9 +1,10 @@
+# Benchmarks run alone (RUN_SERIAL): their budgets are wall-clock figures.
 add_executable(bench_structure bench_structure.cc)
 target_link_libraries(bench_structure PRIVATE aeroel_api)
 add_test(NAME bench_structure COMMAND bench_structure 5)
-set_tests_properties(bench_structure PROPERTIES LABELS benchmark)
+set_tests_properties(bench_structure PROPERTIES LABELS benchmark RUN_SERIAL TRUE)
 
 add_executable(bench_flow bench_flow.cc)
 target_link_libraries(bench_flow PRIVATE aeroel_solver)
 add_test(NAME bench_flow COMMAND bench_flow)
-set_tests_properties(bench_flow PROPERTIES LABELS benchmark)
+set_tests_properties(bench_flow PROPERTIES LABELS benchmark RUN_SERIAL TRUE)

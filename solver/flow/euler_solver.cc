@@ -188,6 +188,16 @@ std::vector<double> EulerSolver::residual(const FlowState& state) {
 
 namespace {
 
+// Eq. (17): the eigenvalues (K, K, K + c, K - c) of the flux Jacobian along one direction,
+// K the contravariant velocity and c = a |grad kappa|; returns the spectral radius |K| + c.
+inline double eigenvalues(double K, double c, double* lambda) {
+  lambda[0] = K;
+  lambda[1] = K;
+  lambda[2] = K + c;
+  lambda[3] = K - c;
+  return std::abs(K) + c;
+}
+
 // Implicit dissipation of face i+1/2 multiplied by the spectral radius: (eps2, eps4) terms.
 struct FaceCoefficients {
   double second, fourth;
@@ -227,13 +237,7 @@ void EulerSolver::sweep_xi() {
     const int row = nj * k;
     for (int j = 0; j < nj; ++j) {
       const int i = row + j;
-      const double U = jac_[i] * uc_[i];
-      const double cn = a_[i] * jac_[i] * norm_xi_[i];
-      lam[4 * j + 0] = U;
-      lam[4 * j + 1] = U;
-      lam[4 * j + 2] = U + cn;
-      lam[4 * j + 3] = U - cn;
-      sigma[j] = std::abs(U) + cn;
+      sigma[j] = eigenvalues(jac_[i] * uc_[i], a_[i] * jac_[i] * norm_xi_[i], &lam[4 * j]);
       const double inv = 1.0 / norm_xi_[i];
       const Eigenbasis basis{rho_[i], u_[i], v_[i], a_[i], flow_.gamma, m.xi_x[i] * inv,
                              m.xi_y[i] * inv};
@@ -273,13 +277,7 @@ void EulerSolver::sweep_eta() {
   for (int j = 0; j < nj; ++j) {
     for (int k = 0; k < nk; ++k) {
       const int i = j + nj * k;
-      const double V = jac_[i] * vc_[i];
-      const double cn = a_[i] * jac_[i] * norm_eta_[i];
-      lam[4 * k + 0] = V;
-      lam[4 * k + 1] = V;
-      lam[4 * k + 2] = V + cn;
-      lam[4 * k + 3] = V - cn;
-      sigma[k] = std::abs(V) + cn;
+      sigma[k] = eigenvalues(jac_[i] * vc_[i], a_[i] * jac_[i] * norm_eta_[i], &lam[4 * k]);
     }
     // Unknowns k = 1 .. nk-2 (row r = k - 1); dQ = 0 on the boundary rows, whose values
     // the explicit boundary conditions set.
