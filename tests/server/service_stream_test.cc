@@ -50,14 +50,19 @@ TEST_F(StreamTest, EventStreamsAreCompleteAndResumable) {
   constexpr int kClients = 20;
   std::vector<std::vector<long>> steps(kClients);
   std::vector<bool> got_done(kClients, false);
+  std::vector<Json> rows;  // what client 0 received
   std::vector<std::thread> clients;
   for (int i = 0; i < kClients; ++i) {
     clients.emplace_back([&, i] {
       stream_events(d, id, "", [&](const Event& e) {
         if (e.event == "sample") {
-          const Json sample = Json::parse(e.data);
-          EXPECT_EQ(e.id, std::to_string(sample["step"].get<long>()));
-          steps[i].push_back(sample["step"]);
+          // Client 0 checks every row whole against the stored series below; the others
+          // check the id against the row's step without a full parse, so that 20 parsers
+          // do not load the two cores that the /healthz bound is about.
+          if (i == 0) rows.push_back(Json::parse(e.data));
+          const std::string prefix = "{\"step\":" + e.id + ",";
+          EXPECT_EQ(e.data.compare(0, prefix.size(), prefix), 0) << e.data.substr(0, 40);
+          steps[i].push_back(std::stol(e.id));
         }
         if (e.event == "done") got_done[i] = true;
         return e.event != "done";
@@ -91,6 +96,10 @@ TEST_F(StreamTest, EventStreamsAreCompleteAndResumable) {
   std::vector<long> stored;
   for (const Json& s : series["samples"]) stored.push_back(s["step"]);
   ASSERT_EQ(stored.size(), expected_samples);
+  ASSERT_EQ(rows.size(), stored.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    ASSERT_EQ(rows[k], series["samples"][k]) << "sample " << k;  // the same numbers
+  }
   for (int i = 0; i < kClients; ++i) {
     EXPECT_EQ(steps[i], stored) << "client " << i;
     EXPECT_TRUE(got_done[i]) << "client " << i;
