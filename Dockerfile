@@ -16,10 +16,13 @@ COPY scripts/install-deps.sh scripts/install-deps.sh
 RUN scripts/install-deps.sh && rm -rf /var/lib/apt/lists/*
 COPY . .
 # Every test but the benchmarks, whose wall-time budgets measure the build machine rather
-# than the image.
+# than the image. CTEST_EXCLUDE (a ctest -E regex) leaves out tests that cannot run in the
+# build context, e.g. those reading ../shared/data, which lies outside it.
+ARG CTEST_EXCLUDE=""
 RUN scripts/build.sh \
     && cd build \
-    && ctest --output-on-failure -j "$(nproc)" -LE benchmark --timeout 600
+    && ctest --output-on-failure -j "$(nproc)" -LE benchmark --timeout 600 \
+       ${CTEST_EXCLUDE:+-E "$CTEST_EXCLUDE"}
 
 FROM debian:bookworm AS runtime
 ENV DEBIAN_FRONTEND=noninteractive

@@ -9,6 +9,7 @@
 #
 #   scripts/container-check.sh            # everything
 #   AEROEL_KEEP_BASE=1 scripts/container-check.sh   # reuse the debian:bookworm base image
+#   AEROEL_CTEST_EXCLUDE='^(Grid|Freestream|SteadyEuler)\.' scripts/container-check.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ "$(id -u)" -eq 0 ] || { echo "container-check: run as root (debootstrap, chroot)" >&2; exit 2; }
@@ -35,7 +36,9 @@ if [ -z "${AEROEL_KEEP_BASE:-}" ] || ! podman image exists debian:bookworm; then
 fi
 
 step "podman build (the tests run in the build stage)"
-podman build --isolation=chroot --format docker --pull=never --network=host -t "$image" .
+# AEROEL_CTEST_EXCLUDE: a ctest -E regex of tests to leave out of the build stage.
+podman build --isolation=chroot --format docker --pull=never --network=host \
+  --build-arg CTEST_EXCLUDE="${AEROEL_CTEST_EXCLUDE:-}" -t "$image" .
 
 step "image metadata"
 inspect() { podman image inspect "$image" --format "$1"; }
@@ -76,8 +79,11 @@ for _ in $(seq 200); do
 done
 [ "$status" = succeeded ] || { echo "case $id ended $status" >&2; exit 1; }
 echo "case $id: $status"
-owner=$(stat -c %U "$root/var/lib/aeroel/smoke.db")
-[ "$owner" = aeroel ] || { echo "database owned by $owner" >&2; exit 1; }
+# By number: the host has no user aeroel to name it.
+owner=$(stat -c %u "$root/var/lib/aeroel/smoke.db")
+[ "$owner" = "$(chroot "$root" id -u aeroel)" ] && [ "$owner" != 0 ] ||
+  { echo "database owned by uid $owner, not aeroel" >&2; exit 1; }
+echo "database written by aeroel (uid $owner)"
 kill -TERM "$daemon"
 wait "$daemon" && code=0 || code=$?
 daemon=""
