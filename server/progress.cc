@@ -24,6 +24,12 @@ std::string eta(const Progress& p, double elapsed_s) {
 
 std::string counts(const Progress& p, double elapsed_s) {
   char buffer[160];
+  if (!std::isfinite(p.time)) {  // a steady run: iterations, at most total_steps of them
+    std::snprintf(buffer, sizeof buffer, "iteration %ld/%ld  elapsed %s  ETA %s (at most)",
+                  p.step, p.total_steps, format_duration(elapsed_s).c_str(),
+                  eta(p, elapsed_s).c_str());
+    return buffer;
+  }
   std::snprintf(buffer, sizeof buffer, "step %ld/%ld  t = %.6g s  elapsed %s  ETA %s", p.step,
                 p.total_steps, p.time, format_duration(elapsed_s).c_str(),
                 eta(p, elapsed_s).c_str());

@@ -71,6 +71,9 @@ void print_headline(std::ostream& out, const std::filesystem::path& dir, const a
         << format_g(s["cl"].get<double>(), "%.5f") << ", C_d "
         << format_g(s["cd"].get<double>(), "%.5f") << ", C_m "
         << format_g(s["cm"].get<double>(), "%.5f") << "\n";
+    if (!s["converged"].get<bool>()) {
+      out << "not converged: the iteration cap numerics.max_iterations was reached first\n";
+    }
     return;
   }
   const api::Json& rel = s["energy"]["max_rel_error"];

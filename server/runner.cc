@@ -1,5 +1,6 @@
 #include "server/runner.h"
 
+#include <cmath>
 #include <cstdio>
 #include <type_traits>
 
@@ -24,6 +25,9 @@ RunOutcome run(const api::Case& c, RunSink& sink) {
 }
 
 std::string describe(const SolverError& e) {
+  if (!std::isfinite(e.time())) {
+    return "solver failure at iteration " + std::to_string(e.step()) + ": " + e.reason();
+  }
   char t[32];
   std::snprintf(t, sizeof t, "%.6g", e.time());
   return "solver failure at step " + std::to_string(e.step()) + " (t = " + t +

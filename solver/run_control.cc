@@ -1,5 +1,6 @@
 #include "solver/run_control.h"
 
+#include <cmath>
 #include <cstdio>
 
 namespace aeroel {
@@ -7,7 +8,11 @@ namespace aeroel {
 namespace {
 std::string format_failure(long step, double time, const std::string& what) {
   char prefix[96];
-  std::snprintf(prefix, sizeof prefix, "step %ld (t = %.6g): ", step, time);
+  if (std::isfinite(time)) {
+    std::snprintf(prefix, sizeof prefix, "step %ld (t = %.6g): ", step, time);
+  } else {
+    std::snprintf(prefix, sizeof prefix, "iteration %ld: ", step);
+  }
   return prefix + what;
 }
 }  // namespace

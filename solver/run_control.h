@@ -15,7 +15,8 @@ namespace aeroel {
 struct Progress {
   long step = 0;         // steps completed
   long total_steps = 0;  // steps the run will take (0 if unknown)
-  double time = 0.0;     // simulated time reached, in the run's time unit
+  double time = 0.0;     // simulated time reached, in the run's time unit; NaN for a steady
+                         // (pseudo-time) iteration, which has none
 };
 
 // Returns true to continue, false to stop the run.

@@ -386,7 +386,7 @@ void EulerSolver::check(const FlowState& s, int iteration) const {
       std::snprintf(msg, sizeof msg,
                     "flow diverged at cell (j, k) = (%d, %d): rho = %.4g, p = %.4g", i % nj_,
                     i / nj_, rho, p);
-      throw SolverError(iteration, iteration, msg);
+      throw SolverError(iteration, std::nan(""), msg);
     }
   }
 }
@@ -449,7 +449,9 @@ SteadyResult EulerSolver::solve(FlowState& s, const ProgressCallback& progress,
       result.converged = true;
       break;
     }
-    if (progress && !progress(Progress{it, settings_.max_iterations, double(it)})) throw Cancelled(it);
+    if (progress && !progress(Progress{it, settings_.max_iterations, std::nan("")})) {
+      throw Cancelled(it);
+    }
   }
   return result;
 }
