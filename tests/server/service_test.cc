@@ -177,6 +177,29 @@ TEST_F(ServiceTest, TwoWorkersRunTwoCasesAtATime) {
   EXPECT_LT(cases[1]["started"].get<std::string>(), cases[0]["finished"].get<std::string>());
 }
 
+// A solver failure is an outcome: the case ends failed with the step, time and reason, keeps
+// what it computed, and the worker takes the next case. The trapezoidal rule fails on the
+// flying beam at t = 12.4 s (README, "What the structural library is shown to do").
+TEST_F(ServiceTest, ASolverFailureIsRecordedOnTheCase) {
+  Daemon d(db(), {"--workers", "1"});
+  auto c = d.client();
+  const long bad = submit(c, R"({"preset": "flying-beam", "overrides": {"integrator": "trapezoidal"}})");
+  const long next = submit(c, R"({"preset": "free-chain"})");
+  ASSERT_TRUE(wait_finished(c, bad));
+  const Json k = case_of(c, bad);
+  EXPECT_EQ(k["status"], "failed");
+  const std::string error = k["error"];
+  EXPECT_EQ(error.rfind("solver failure at step 124 (t = 12.4 s): Newton did not converge", 0), 0u)
+      << error;
+  const Json results = get(c, "/v1/cases/" + std::to_string(bad) + "/results").body;
+  EXPECT_EQ(results["status"], "failed");
+  EXPECT_EQ(results["error"]["step"], 124);
+  // Steps 0..123 were computed and kept.
+  EXPECT_EQ(get(c, "/v1/cases/" + std::to_string(bad) + "/series").body["samples"].size(), 124u);
+  ASSERT_TRUE(wait_finished(c, next));
+  EXPECT_EQ(status_of(c, next), "succeeded");
+}
+
 // Item 4: a running case stops within 1 s of DELETE and shows cancelled; the workers take
 // the next case. DELETE of a queued case cancels it at once; DELETE is idempotent.
 TEST_F(ServiceTest, CancelStopsARunningCaseWithinOneSecond) {
