@@ -93,14 +93,7 @@ void ObjectReader::error(std::string_view key, std::string rule) {
 std::optional<double> ObjectReader::number(std::string_view key, Range range,
                                            std::optional<double> fallback) {
   const Json* v = find(key);
-  if (!v) {
-    if (!fallback) {
-      error(key, "required");
-      return std::nullopt;
-    }
-    fill(key, *fallback);
-    return fallback;
-  }
+  if (!v) return missing(key, fallback);
   if (!v->is_number()) {
     error(key, "must be a number");
     return std::nullopt;
@@ -140,14 +133,7 @@ std::optional<long> ObjectReader::integer(std::string_view key, long min,
                                           std::optional<long> fallback) {
   const Json* v = find(key);
   const std::string rule = "must be an integer >= " + std::to_string(min);
-  if (!v) {
-    if (!fallback) {
-      error(key, "required");
-      return std::nullopt;
-    }
-    fill(key, *fallback);
-    return fallback;
-  }
+  if (!v) return missing(key, fallback);
   if (!v->is_number()) {
     error(key, rule);
     return std::nullopt;
@@ -180,14 +166,7 @@ std::optional<bool> ObjectReader::boolean(std::string_view key, bool fallback) {
 std::optional<std::string> ObjectReader::string(std::string_view key,
                                                 std::optional<std::string> fallback) {
   const Json* v = find(key);
-  if (!v) {
-    if (!fallback) {
-      error(key, "required");
-      return std::nullopt;
-    }
-    fill(key, *fallback);
-    return fallback;
-  }
+  if (!v) return missing(key, fallback);
   if (!v->is_string()) {
     error(key, "must be a string");
     return std::nullopt;

@@ -85,6 +85,17 @@ class ObjectReader {
 
   void fill(std::string_view key, Json value);
 
+  // A missing key: its fallback, written into `filled`, or a "required" error.
+  template <class T>
+  std::optional<T> missing(std::string_view key, const std::optional<T>& fallback) {
+    if (!fallback) {
+      error(key, "required");
+      return std::nullopt;
+    }
+    fill(key, *fallback);
+    return fallback;
+  }
+
   const Json* object_;
   std::string path_;
   Errors* errors_;
