@@ -8,3 +8,8 @@ add_executable(bench_flow bench_flow.cc)
 target_link_libraries(bench_flow PRIVATE aeroel_solver)
 add_test(NAME bench_flow COMMAND bench_flow)
 set_tests_properties(bench_flow PROPERTIES LABELS benchmark RUN_SERIAL TRUE)
+
+# Not under ctest: about a minute (three levels), and the flow issue's criterion does not hold
+# yet (README, "The steady Euler solver").
+add_executable(grid_convergence grid_convergence.cc)
+target_link_libraries(grid_convergence PRIVATE aeroel_solver)

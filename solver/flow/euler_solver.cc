@@ -307,16 +307,25 @@ void EulerSolver::apply_boundaries(FlowState& s, double cl) {
   const grid::Metrics& m = metrics_;
   const double g = flow_.gamma;
   const int nj = nj_, nk = nk_;
-  // Wall, k = 0: tangency (V = 0) with the tangential contravariant velocity taken from
-  // k = 1; pressure from the normal momentum equation, grad(eta).grad(p) =
-  // -rho U grad(eta).u_xi (paper sec. II.B; the wall is fixed here); density from the
-  // freestream total enthalpy, which a steady inviscid flow keeps everywhere.
+  // Wall, k = 0: tangency (V = 0) with the tangential contravariant velocity extrapolated
+  // linearly from k = 1, 2, U_0 = 2 U_1 - U_2 (the zeroth-order copy U_0 = U_1 leaves an
+  // O(wall spacing) error: C_l converged at order 0.3 on nested 148/296/592 grids); the
+  // weight wall_extrapolation_ grows from 0 to 1 over the startup iterations, because the
+  // linear form amplifies the impulsive start. Pressure from the normal momentum equation,
+  // grad(eta).grad(p) = -rho U grad(eta).u_xi (paper sec. II.B; the wall is fixed here);
+  // density from the freestream total enthalpy, which a steady inviscid flow keeps everywhere.
   std::vector<double> wall_u(nj), wall_v(nj), wall_p(nj);
+  const double w = wall_extrapolation_;
   for (int j = 0; j < nj; ++j) {
     const int jm = (j + nj - 1) % nj, jp = (j + 1) % nj;
-    const int i0 = j, i1 = j + nj;
+    const int i0 = j, i1 = j + nj, i2 = j + 2 * nj;
     const double sx = m.xi_x[i0], sy = m.xi_y[i0], ex = m.eta_x[i0], ey = m.eta_y[i0];
-    const double U = sx * u_[i1] + sy * v_[i1];
+    const double U1 = sx * u_[i1] + sy * v_[i1], U2 = sx * u_[i2] + sy * v_[i2];
+    // At the sharp trailing edge (j = 0 and its neighbours) the k = 1, 2 points lie off the
+    // wall normal, which turns by ~180 degrees there: the linear form diverges on NACA 4415
+    // at M = 0.7, alpha = 2 deg, so these three points keep the zeroth-order copy.
+    const bool trailing_edge = j <= 1 || j == nj - 1;
+    const double U = U1 + (trailing_edge ? 0.0 : w) * (U1 - U2);
     const double det = sx * ey - sy * ex;
     const double u = U * ey / det, v = -U * ex / det;
     const double u_xi = 0.5 * (u_[jp] - u_[jm]), v_xi = 0.5 * (v_[jp] - v_[jm]);
@@ -437,6 +446,9 @@ SteadyResult EulerSolver::solve(FlowState& s, const ProgressCallback& progress,
     const double ramp = settings_.startup_iterations > 0
                             ? std::min(1.0, 0.1 + 0.9 * (it - 1) / settings_.startup_iterations)
                             : 1.0;
+    wall_extrapolation_ = settings_.startup_iterations > 0
+                              ? std::min(1.0, double(it - 1) / settings_.startup_iterations)
+                              : 1.0;
     const double res = iterate(s, it, ramp);
     if (it == 1) first = res;
     const AeroCoefficients c = coefficients(s);

@@ -114,6 +114,7 @@ class EulerSolver {
   std::vector<double> radius_, sens_line_;
   PeriodicPentadiagonal4 periodic_;
   double cl_ = 0.0;
+  double wall_extrapolation_ = 1.0;  // weight of the linear wall extrapolation (apply_boundaries)
 };
 
 }  // namespace aeroel::flow

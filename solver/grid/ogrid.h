@@ -2,11 +2,6 @@
 //
 // Surface: nj points (periodic), j = 0 at the trailing edge, then the lower surface to the
 // leading edge at j = nj/2 and the upper surface back, placed along the airfoil's spline by
-// Geometric growth ratio r of n intervals starting at ds and adding up to total:
-// ds (r^n - 1)/(r - 1) = total. Halving a grid in k (every other point) squares r and
-// makes the first interval ds (1 + r): that is how a nested family of grids is built.
-double growth_ratio(int n, double ds, double total);
-
 // Vinokur's two-sided stretching (J. Comput. Phys. 50, 1983) between the trailing-edge and
 // leading-edge arc-length spacings.
 // Away from the wall: distances d_k grow geometrically from the wall spacing to the far-field
