@@ -6,6 +6,7 @@ aeroel_test(integrators_test unit structure/integrators_test.cc LIBS aeroel_solv
 aeroel_test(elastica_validation_test validation structure/elastica_validation_test.cc LIBS aeroel_solver)
 aeroel_test(pentadiagonal_test unit flow/pentadiagonal_test.cc LIBS aeroel_solver)
 aeroel_test(eigensystem_test unit flow/eigensystem_test.cc LIBS aeroel_solver)
+aeroel_test(moving_frame_test unit flow/moving_frame_test.cc LIBS aeroel_solver)
 aeroel_test(freestream_test unit flow/freestream_test.cc LIBS aeroel_solver)
 target_compile_definitions(freestream_test PRIVATE AEROEL_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 aeroel_test(steady_euler_test validation flow/steady_euler_test.cc LIBS aeroel_solver)
