@@ -13,6 +13,7 @@ add_library(aeroel_solver
   grid/ogrid.cc
   flow/pentadiagonal.cc
   flow/euler_solver.cc
+  flow/unsteady.cc
 )
 target_include_directories(aeroel_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aeroel_solver PUBLIC Eigen3::Eigen)

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "solver/flow/eigensystem.h"
+#include "solver/flow/moving_frame.h"
 #include "solver/flow/pentadiagonal.h"
 
 namespace aeroel::flow {
@@ -29,7 +30,7 @@ EulerSolver::EulerSolver(const grid::StructuredGrid& grid, const FlowConditions&
       periodic_(grid.nj) {
   const int n = grid.size(), line = std::max(nj_, nk_);
   for (auto* v : {&jac_, &norm_xi_, &norm_eta_, &h_, &rho_, &u_, &v_, &p_, &a_, &uc_, &vc_,
-                  &eps_xi_, &eps_eta_}) {
+                  &eps_xi_, &eps_eta_, &rx_, &ry_, &vtx_, &vty_, &vt2_}) {
     v->resize(n);
   }
   rhs_.resize(4 * n);
@@ -39,20 +40,64 @@ EulerSolver::EulerSolver(const grid::StructuredGrid& grid, const FlowConditions&
   radius_.resize(line);
   sens_line_.resize(line);
   const grid::Metrics& m = metrics_;
+  h_local_.resize(n);
   for (int i = 0; i < n; ++i) {
     jac_[i] = 1.0 / m.jac_inv[i];
     norm_xi_[i] = std::sqrt(m.xi_x[i] * m.xi_x[i] + m.xi_y[i] * m.xi_y[i]);
     norm_eta_[i] = std::sqrt(m.eta_x[i] * m.eta_x[i] + m.eta_y[i] * m.eta_y[i]);
-    h_[i] = settings_.dt_ref / (1.0 + std::sqrt(jac_[i]));
+    h_local_[i] = settings_.dt_ref / (1.0 + std::sqrt(jac_[i]));
   }
+  set_frame(FrameMotion{});
+}
+
+void EulerSolver::set_frame(const FrameMotion& f) {
+  frame_ = f;
+  moving_ = f.vx != 0.0 || f.vy != 0.0 || f.ax != 0.0 || f.ay != 0.0 || f.omega != 0.0 ||
+            f.omega_dot != 0.0;
+  for (int i = 0; i < grid_.size(); ++i) {
+    rx_[i] = grid_.x[i] - f.origin_hat_x;
+    ry_[i] = grid_.y[i] - f.origin_hat_y;
+    const auto vt = transformation_velocity(f, rx_[i], ry_[i]);
+    vtx_[i] = vt[0];
+    vty_[i] = vt[1];
+    vt2_[i] = vt[0] * vt[0] + vt[1] * vt[1];
+  }
+}
+
+double EulerSolver::alpha_relative() const { return flow_.alpha_rad - frame_.angle; }
+
+void EulerSolver::reframe(FlowState& s, const FrameMotion& f) {
+  const double g = flow_.gamma, turn = f.angle - frame_.angle;
+  const double c = std::cos(turn), sn = std::sin(turn);
+  std::vector<double> vx(grid_.size()), vy(grid_.size()), p(grid_.size());
+  for (int i = 0; i < grid_.size(); ++i) {
+    const double* q = &s.q[4 * i];
+    p[i] = pressure_relative({q[0], q[1], q[2], q[3]}, vt2_[i], g);
+    const double ux = q[1] / q[0] + vtx_[i], uy = q[2] / q[0] + vty_[i];  // absolute, old basis
+    vx[i] = c * ux + sn * uy;  // new basis: rotated back by the turn
+    vy[i] = -sn * ux + c * uy;
+  }
+  set_frame(f);
+  for (int i = 0; i < grid_.size(); ++i) {
+    const Conserved q = conserved_relative(s.q[4 * i], vx[i] - vtx_[i], vy[i] - vty_[i], p[i], vt2_[i], g);
+    for (int l = 0; l < 4; ++l) s.q[4 * i + l] = q[l];
+  }
+  // The wall moves with the frame: restore tangency (time-accurate conditions from here on).
+  time_accurate_ = true;
+  primitives(s);
+  apply_boundaries(s, cl_);
 }
 
 FlowState EulerSolver::freestream_state() const {
   FlowState s;
   s.q.resize(4 * grid_.size());
-  const Conserved q = flow_.freestream();
-  for (int i = 0; i < grid_.size(); ++i)
+  const double ar = alpha_relative();
+  const double ux = flow_.mach * std::cos(ar), uy = flow_.mach * std::sin(ar);
+  for (int i = 0; i < grid_.size(); ++i) {
+    const Conserved q = conserved_relative(1.0, ux - vtx_[i], uy - vty_[i], flow_.p_inf(),
+                                           vt2_[i], flow_.gamma);
     for (int c = 0; c < 4; ++c) s.q[4 * i + c] = q[c];
+  }
   return s;
 }
 
@@ -62,7 +107,7 @@ void EulerSolver::primitives(const FlowState& s) {
   for (int i = 0; i < grid_.size(); ++i) {
     const double* q = &s.q[4 * i];
     const double rho = q[0], u = q[1] / rho, v = q[2] / rho;
-    const double p = (g - 1.0) * (q[3] - 0.5 * rho * (u * u + v * v));
+    const double p = (g - 1.0) * (q[3] - 0.5 * rho * (u * u + v * v - vt2_[i]));  // eq. (8)
     rho_[i] = rho;
     u_[i] = u;
     v_[i] = v;
@@ -178,6 +223,18 @@ void EulerSolver::compute_rhs(const FlowState& s) {
       }
     }
   }
+
+  // Frame source J^-1 S of eq. (10); div V_t = 0 for the rigid frame every line rides on.
+  if (moving_) {
+    for (int k = 1; k < nk - 1; ++k) {
+      for (int j = 0; j < nj; ++j) {
+        const int i = j + nj * k;
+        const double* q = &s.q[4 * i];
+        const auto src = frame_source(frame_, rx_[i], ry_[i], {q[0], q[1], q[2], q[3]}, p_[i], 0.0);
+        for (int l = 0; l < 4; ++l) rhs_[4 * i + l] += m.jac_inv[i] * src[l];
+      }
+    }
+  }
 }
 
 std::vector<double> EulerSolver::residual(const FlowState& state) {
@@ -240,7 +297,7 @@ void EulerSolver::sweep_xi() {
       sigma[j] = eigenvalues(jac_[i] * uc_[i], a_[i] * jac_[i] * norm_xi_[i], &lam[4 * j]);
       const double inv = 1.0 / norm_xi_[i];
       const Eigenbasis basis{rho_[i], u_[i], v_[i], a_[i], flow_.gamma, m.xi_x[i] * inv,
-                             m.xi_y[i] * inv};
+                             m.xi_y[i] * inv, vt2_[i]};
       basis.apply_T_inv(&rhs_[4 * i], &line_[4 * j]);
     }
     for (int j = 0; j < nj; ++j) {
@@ -258,9 +315,10 @@ void EulerSolver::sweep_xi() {
     for (int j = 0; j < nj; ++j) {
       const int i = row + j;
       const double ix = 1.0 / norm_xi_[i], ie = 1.0 / norm_eta_[i];
-      const Eigenbasis bx{rho_[i], u_[i], v_[i], a_[i], flow_.gamma, m.xi_x[i] * ix, m.xi_y[i] * ix};
+      const Eigenbasis bx{rho_[i], u_[i], v_[i], a_[i], flow_.gamma, m.xi_x[i] * ix,
+                          m.xi_y[i] * ix, vt2_[i]};
       const Eigenbasis be{rho_[i], u_[i], v_[i], a_[i], flow_.gamma, m.eta_x[i] * ie,
-                          m.eta_y[i] * ie};
+                          m.eta_y[i] * ie, vt2_[i]};
       double y[4];
       bx.apply_T(&line_[4 * j], y);
       be.apply_T_inv(y, &rhs_[4 * i]);
@@ -297,7 +355,7 @@ void EulerSolver::sweep_eta() {
       const int i = j + nj * k;
       const double ie = 1.0 / norm_eta_[i];
       const Eigenbasis be{rho_[i], u_[i], v_[i], a_[i], flow_.gamma, m.eta_x[i] * ie,
-                          m.eta_y[i] * ie};
+                          m.eta_y[i] * ie, vt2_[i]};
       be.apply_T(&line_[4 * (k - 1)], &rhs_[4 * i]);
     }
   }
@@ -311,9 +369,13 @@ void EulerSolver::apply_boundaries(FlowState& s, double cl) {
   // linearly from k = 1, 2, U_0 = 2 U_1 - U_2 (the zeroth-order copy U_0 = U_1 leaves an
   // O(wall spacing) error: C_l converged at order 0.3 on nested 148/296/592 grids); the
   // weight wall_extrapolation_ grows from 0 to 1 over the startup iterations, because the
-  // linear form amplifies the impulsive start. Pressure from the normal momentum equation,
-  // grad(eta).grad(p) = -rho U grad(eta).u_xi (paper sec. II.B; the wall is fixed here);
-  // density from the freestream total enthalpy, which a steady inviscid flow keeps everywhere.
+  // linear form amplifies the impulsive start. The wall is fixed in its frame, so this is
+  // tangency of the relative velocity. Pressure from the normal momentum equation relative
+  // to the frame (paper sec. II.B, notes sec. 4),
+  //   grad(eta).grad(p) = -rho U grad(eta).u_xi - rho grad(eta).a_t,
+  // with a_t of eq. (5) at the wall (grad(eta).dV^/dt = 0 on a wall fixed in the frame).
+  // Density: steady runs take the freestream total enthalpy, which a steady inviscid flow
+  // keeps everywhere; time-accurate runs extrapolate the entropy from k = 1.
   std::vector<double> wall_u(nj), wall_v(nj), wall_p(nj);
   const double w = wall_extrapolation_;
   for (int j = 0; j < nj; ++j) {
@@ -330,8 +392,16 @@ void EulerSolver::apply_boundaries(FlowState& s, double cl) {
     const double u = U * ey / det, v = -U * ex / det;
     const double u_xi = 0.5 * (u_[jp] - u_[jm]), v_xi = 0.5 * (v_[jp] - v_[jm]);
     const double p_xi = 0.5 * (p_[jp] - p_[jm]);
-    const double p_eta =
-        (-rho_[i0] * U * (ex * u_xi + ey * v_xi) - (ex * sx + ey * sy) * p_xi) / (ex * ex + ey * ey);
+    // grad(eta).a_t, times J^-1 like every term here (the metrics carry one J^-1 each).
+    double a_normal = 0.0;
+    if (moving_) {
+      const auto acc = frame_acceleration(frame_, rx_[i0], ry_[i0]);
+      a_normal = m.jac_inv[i0] * (ex * (acc[0] - 2.0 * frame_.omega * v) +
+                                  ey * (acc[1] + 2.0 * frame_.omega * u));
+    }
+    const double p_eta = (-rho_[i0] * (U * (ex * u_xi + ey * v_xi) + a_normal) -
+                          (ex * sx + ey * sy) * p_xi) /
+                         (ex * ex + ey * ey);
     wall_u[j] = u;
     wall_v[j] = v;
     // Second-order one-sided p_eta = (-3 p0 + 4 p1 - p2)/2, solved for p0.
@@ -340,28 +410,36 @@ void EulerSolver::apply_boundaries(FlowState& s, double cl) {
   const double h_total = flow_.h_total();
   for (int j = 0; j < nj; ++j) {
     const double u = wall_u[j], v = wall_v[j], p = wall_p[j];
-    const double rho = g / (g - 1.0) * p / (h_total - 0.5 * (u * u + v * v));
-    const Conserved q = conserved(rho, u, v, p, g);
+    const int i1 = j + nj;
+    const double rho = time_accurate_
+                           ? rho_[i1] * std::pow(p / p_[i1], 1.0 / g)
+                           : g / (g - 1.0) * p / (h_total - 0.5 * (u * u + v * v));
+    const Conserved q = conserved_relative(rho, u, v, p, vt2_[j], g);
     for (int l = 0; l < 4; ++l) s.q[4 * j + l] = q[l];
   }
 
   // Far field, k = nk-1: locally one-dimensional Riemann invariants normal to the boundary
-  // with the point-vortex freestream of notes sec. 4.
+  // with the point-vortex freestream of notes sec. 4, expressed relative to the frame: the
+  // absolute velocity (uf, vf) in the frame's basis, minus V_t; the boundary is fixed in the
+  // frame, so the characteristic speeds are the relative normal velocity +- a.
   const double mach = flow_.mach, beta = std::sqrt(std::max(1e-6, 1.0 - mach * mach));
   const double circulation = settings_.circulation_correction ? 0.5 * mach * cl : 0.0;
   const double s_inf = flow_.p_inf();  // p / rho^gamma of the freestream (rho_inf = 1)
   const double two_g1 = 2.0 / (g - 1.0);
+  const double alpha_rel = alpha_relative();
+  const double u_inf = mach * std::cos(alpha_rel), v_inf = mach * std::sin(alpha_rel);
   for (int j = 0; j < nj; ++j) {
     const int ib = j + nj * (nk - 1), ii = j + nj * (nk - 2);
     const double ex = m.eta_x[ib], ey = m.eta_y[ib], en = norm_eta_[ib];
     const double nx = ex / en, ny = ey / en;
     const double rx = grid_.x[ib] - 0.25, ry = grid_.y[ib];
     const double r = std::hypot(rx, ry), theta = std::atan2(ry, rx);
-    const double sn = std::sin(theta - flow_.alpha_rad);
+    const double sn = std::sin(theta - alpha_rel);
     const double vortex = circulation * beta / (2.0 * std::numbers::pi * r * (1.0 - mach * mach * sn * sn));
-    const double uf = flow_.u_inf() + vortex * std::sin(theta);
-    const double vf = flow_.v_inf() - vortex * std::cos(theta);
-    const double af = std::sqrt((g - 1.0) * (h_total - 0.5 * (uf * uf + vf * vf)));
+    const double uf_abs = u_inf + vortex * std::sin(theta);
+    const double vf_abs = v_inf - vortex * std::cos(theta);
+    const double af = std::sqrt((g - 1.0) * (h_total - 0.5 * (uf_abs * uf_abs + vf_abs * vf_abs)));
+    const double uf = uf_abs - vtx_[ib], vf = vf_abs - vty_[ib];
     const double vn_f = uf * nx + vf * ny, vn_i = u_[ii] * nx + v_[ii] * ny;
     const double r_plus = vn_i + two_g1 * a_[ii];
     const double r_minus = vn_f - two_g1 * af;
@@ -379,23 +457,23 @@ void EulerSolver::apply_boundaries(FlowState& s, double cl) {
     }
     const double rho = std::pow(a * a / (g * entropy), 1.0 / (g - 1.0));
     const double p = rho * a * a / g;
-    const Conserved q = conserved(rho, u, v, p, g);
+    const Conserved q = conserved_relative(rho, u, v, p, vt2_[ib], g);
     for (int l = 0; l < 4; ++l) s.q[4 * ib + l] = q[l];
   }
 }
 
-void EulerSolver::check(const FlowState& s, int iteration) const {
+void EulerSolver::check(const FlowState& s, int step, double time) const {
   const double g = flow_.gamma;
   for (int i = 0; i < grid_.size(); ++i) {
     const double* q = &s.q[4 * i];
     const double rho = q[0];
-    const double p = (g - 1.0) * (q[3] - 0.5 * (q[1] * q[1] + q[2] * q[2]) / rho);
+    const double p = (g - 1.0) * (q[3] - 0.5 * (q[1] * q[1] + q[2] * q[2]) / rho + 0.5 * rho * vt2_[i]);
     if (!(rho > 0.0) || !(p > 0.0) || !std::isfinite(q[1]) || !std::isfinite(q[2])) {
       char msg[200];
       std::snprintf(msg, sizeof msg,
                     "flow diverged at cell (j, k) = (%d, %d): rho = %.4g, p = %.4g", i % nj_,
                     i / nj_, rho, p);
-      throw SolverError(iteration, std::nan(""), msg);
+      throw SolverError(step, time, msg);
     }
   }
 }
@@ -411,17 +489,18 @@ double EulerSolver::iterate(FlowState& s, int iteration, double dt_factor) {
       const double drho_dt = rhs_[4 * i] / metrics_.jac_inv[i];
       sum += drho_dt * drho_dt;
       ++count;
-      for (int l = 0; l < 4; ++l) rhs_[4 * i + l] *= dt_factor * h_[i];
+      for (int l = 0; l < 4; ++l) rhs_[4 * i + l] *= dt_factor * h_local_[i];
     }
   }
-  if (dt_factor != 1.0) {
-    for (double& h : h_) h *= dt_factor;
-  }
+  for (int i = 0; i < grid_.size(); ++i) h_[i] = dt_factor * h_local_[i];
+  implicit_update(s, iteration, std::nan(""));
+  return std::sqrt(sum / count);
+}
+
+void EulerSolver::implicit_update(FlowState& s, int step, double time) {
   sweep_xi();
   sweep_eta();
-  if (dt_factor != 1.0) {
-    for (double& h : h_) h /= dt_factor;
-  }
+  if (moving_) solve_source_factor();
   for (int k = 1; k < nk_ - 1; ++k) {
     for (int j = 0; j < nj_; ++j) {
       const int i = j + nj_ * k;
@@ -429,11 +508,79 @@ double EulerSolver::iterate(FlowState& s, int iteration, double dt_factor) {
       for (int l = 0; l < 4; ++l) s.q[4 * i + l] += J * rhs_[4 * i + l];
     }
   }
-  check(s, iteration);
+  check(s, step, time);
   primitives(s);
   apply_boundaries(s, cl_);
   cl_ = coefficients(s).cl;
-  return std::sqrt(sum / count);
+}
+
+// The last factor of eq. (16), (I - h D^) dQ^ = rhs, at every interior point. D^ (A1) has
+// zeros in D12, D13, D14, D24, D34: the first unknown, then a 2 x 2 system, then the last.
+void EulerSolver::solve_source_factor() {
+  for (int k = 1; k < nk_ - 1; ++k) {
+    for (int j = 0; j < nj_; ++j) {
+      const int i = j + nj_ * k;
+      const double h = h_[i];
+      const double rho = rho_[i];
+      const auto D = frame_source_jacobian(frame_, rx_[i], ry_[i],
+                                           {rho, rho * u_[i], rho * v_[i], 0.0}, vt2_[i],
+                                           flow_.gamma, 0.0);
+      double* b = &rhs_[4 * i];
+      const double x0 = b[0] / (1.0 - h * D[0]);
+      const double r1 = b[1] + h * D[4] * x0, r2 = b[2] + h * D[8] * x0;
+      const double m11 = 1.0 - h * D[5], m12 = -h * D[6], m21 = -h * D[9], m22 = 1.0 - h * D[10];
+      const double det = m11 * m22 - m12 * m21;
+      const double x1 = (m22 * r1 - m12 * r2) / det, x2 = (m11 * r2 - m21 * r1) / det;
+      const double x3 = (b[3] + h * (D[12] * x0 + D[13] * x1 + D[14] * x2)) / (1.0 - h * D[15]);
+      b[0] = x0;
+      b[1] = x1;
+      b[2] = x2;
+      b[3] = x3;
+    }
+  }
+}
+
+EulerSolver::StepResult EulerSolver::step(FlowState& s, const FlowState& now,
+                                          const FlowState* before, double dt, int subiterations,
+                                          int step_index, double time) {
+  time_accurate_ = true;
+  // Eq. (11): theta = 1, phi = 1/2 (three-point backward), phi = 0 on the first step. Its
+  // implicit equation R*(Q) = R(Q) - [(1 + phi) Q - (1 + 2 phi) Q^n + phi Q^(n-1)] / dt = 0
+  // is solved by sub-iterations in a pseudo-time tau with the steady local step dtau
+  // (dual time stepping): [I + h (delta_xi A^ + delta_eta B^ - D^)] dQ = h R*, with
+  // h = dtau / (1 + (1 + phi) dtau / dt). Where dtau >> dt this is the Newton iteration of
+  // eq. (13) (h -> dt / (1 + phi)); near the wall, where the cells are small, the smaller h
+  // keeps the factorization error of eq. (16) from stalling the sub-iterations.
+  const double phi = before ? 0.5 : 0.0;
+  for (int i = 0; i < grid_.size(); ++i) h_[i] = h_local_[i] / (1.0 + (1.0 + phi) * h_local_[i] / dt);
+  StepResult result;
+  for (int sub = 0; sub < subiterations; ++sub) {
+    primitives(s);
+    compute_rhs(s);
+    double sum = 0.0;
+    int count = 0;
+    for (int k = 1; k < nk_ - 1; ++k) {
+      for (int j = 0; j < nj_; ++j) {
+        const int i = j + nj_ * k;
+        const double jac_inv = metrics_.jac_inv[i], h = h_[i];
+        for (int l = 0; l < 4; ++l) {
+          const int c = 4 * i + l;
+          double dq = (1.0 + phi) * s.q[c] - (1.0 + 2.0 * phi) * now.q[c];
+          if (before) dq += phi * before->q[c];
+          rhs_[c] = h * (rhs_[c] - jac_inv * dq / dt);
+        }
+        const double r = rhs_[4 * i] / (jac_inv * h);  // R* of the density, per unit J^-1
+        sum += r * r;
+        ++count;
+      }
+    }
+    const double norm = std::sqrt(sum / count);
+    if (sub == 0) result.first_correction = norm;
+    result.last_correction = norm;
+    implicit_update(s, step_index, time);
+  }
+  result.subiterations = subiterations;
+  return result;
 }
 
 SteadyResult EulerSolver::solve(FlowState& s, const ProgressCallback& progress,
@@ -473,7 +620,7 @@ std::vector<double> EulerSolver::surface_cp(const FlowState& s) const {
   const double q_inf = 0.5 * flow_.mach * flow_.mach;
   for (int j = 0; j < nj_; ++j) {
     const double* q = &s.q[4 * j];
-    cp[j] = (pressure({q[0], q[1], q[2], q[3]}, flow_.gamma) - flow_.p_inf()) / q_inf;
+    cp[j] = (pressure_relative({q[0], q[1], q[2], q[3]}, vt2_[j], flow_.gamma) - flow_.p_inf()) / q_inf;
   }
   return cp;
 }
@@ -494,7 +641,8 @@ AeroCoefficients EulerSolver::coefficients(const FlowState& s) const {
     const double ym = 0.5 * (grid_.y[jp] + grid_.y[j]) - settings_.moment_y;
     mz += xm * py - ym * px;
   }
-  const double ca = std::cos(flow_.alpha_rad), sa = std::sin(flow_.alpha_rad);
+  // Lift and drag normal and parallel to the freestream as the frame sees it.
+  const double ca = std::cos(alpha_relative()), sa = std::sin(alpha_relative());
   return AeroCoefficients{fy * ca - fx * sa, fx * ca + fy * sa, -mz};
 }
 

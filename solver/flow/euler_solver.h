@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "solver/flow/gas.h"
+#include "solver/flow/moving_frame.h"
 #include "solver/flow/pentadiagonal.h"
 #include "solver/grid/grid.h"
 #include "solver/run_control.h"
@@ -65,7 +66,20 @@ class EulerSolver {
   EulerSolver(const grid::StructuredGrid& grid, const FlowConditions& flow,
               const SteadySettings& settings);
 
-  // Uniform freestream with the boundary conditions applied.
+  // The frame every grid line rides on (rigid motion; moving_frame.h). The state is relative
+  // to it: set the frame of time t^(n+1) before a step. The freestream of FlowConditions is
+  // inertial; the frame sees it at the incidence alpha_relative() = alpha - frame angle.
+  // Default: a frame at rest with the inertial axes.
+  void set_frame(const FrameMotion& frame);
+  const FrameMotion& frame() const { return frame_; }
+  double alpha_relative() const;
+  // Sets the frame and re-expresses the state relative to it, keeping the absolute velocity,
+  // density and pressure at every point: how a run starts moving from a steady solution
+  // without an impulse to the fluid (the frame's velocity may jump at t = 0). Then applies
+  // the time-accurate boundary conditions.
+  void reframe(FlowState& state, const FrameMotion& frame);
+
+  // Uniform freestream relative to the frame (boundary conditions not applied).
   FlowState freestream_state() const;
 
   // One implicit step with the local time step scaled by dt_factor; returns the L2 density
@@ -78,6 +92,19 @@ class EulerSolver {
   // history).
   SteadyResult solve(FlowState& state, const ProgressCallback& progress = {},
                      const std::function<void(const SteadyResult&)>& on_iteration = {});
+
+  struct StepResult {
+    int subiterations = 0;
+    // L2 norm of the density correction of eq. (13) at the first and last sub-iteration.
+    double first_correction = 0.0, last_correction = 0.0;
+  };
+  // One physical step of eq. (11) from `now` (t^n, frame of t^n) and `before` (t^(n-1), or
+  // null on the first step: Euler implicit) to t^(n+1) with the frame already set to
+  // t^(n+1): `subiterations` Newton sub-iterations of eq. (13) on `state` (start: a copy of
+  // `now`) through the factored operator of eq. (16) and (I - h D^). Time-accurate boundary
+  // conditions from then on. Throws SolverError(step_index, time, ...) on divergence.
+  StepResult step(FlowState& state, const FlowState& now, const FlowState* before, double dt,
+                  int subiterations, int step_index, double time);
 
   // The residual R (per unit J^-1) at every interior point, 4 per point; zero at the
   // boundary rows. For freestream-preservation tests.
@@ -96,15 +123,23 @@ class EulerSolver {
   void sweep_xi();
   void sweep_eta();
   void apply_boundaries(FlowState& state, double cl);
-  void check(const FlowState& state, int iteration) const;
+  void implicit_update(FlowState& state, int step, double time);
+  void solve_source_factor();
+  void check(const FlowState& state, int step, double time) const;
 
   const grid::StructuredGrid& grid_;
   grid::Metrics metrics_;
   FlowConditions flow_;
   SteadySettings settings_;
   int nj_, nk_;
-  // Fixed per point: J, |grad xi| / J, |grad eta| / J, local time step.
-  std::vector<double> jac_, norm_xi_, norm_eta_, h_;
+  // Fixed per point: J, |grad xi| / J, |grad eta| / J, steady local time step; h_ is the
+  // step the implicit operator uses (local, or dt/(1 + phi) in time-accurate runs).
+  std::vector<double> jac_, norm_xi_, norm_eta_, h_local_, h_;
+  // Per point, set with the frame: r^ from the frame origin, V_t (eq. 3) and |V_t|^2.
+  std::vector<double> rx_, ry_, vtx_, vty_, vt2_;
+  FrameMotion frame_;
+  bool moving_ = false;         // the frame has a velocity, acceleration or rotation
+  bool time_accurate_ = false;  // set by step(): wall density from entropy, not enthalpy
   // Per point, each iteration: primitive variables and sound speed; contravariant
   // velocities U/J, V/J; second-difference coefficients eps2 in xi and eta.
   std::vector<double> rho_, u_, v_, p_, a_, uc_, vc_, eps_xi_, eps_eta_;

@@ -34,4 +34,15 @@ inline Conserved conserved(double rho, double u, double v, double p, double gamm
   return {rho, rho * u, rho * v, p / (gamma - 1.0) + 0.5 * rho * (u * u + v * v)};
 }
 
+// Relative to a moving frame (solver/flow/moving_frame.h): u, v relative velocities and the
+// relative energy e^ = p/(gamma-1) + rho |V^|^2/2 - rho |V_t|^2/2 of eq. (8), vt2 = |V_t|^2.
+inline Conserved conserved_relative(double rho, double u, double v, double p, double vt2,
+                                    double gamma) {
+  return {rho, rho * u, rho * v, p / (gamma - 1.0) + 0.5 * rho * (u * u + v * v - vt2)};
+}
+
+inline double pressure_relative(const Conserved& q, double vt2, double gamma) {
+  return (gamma - 1.0) * (q[3] - 0.5 * (q[1] * q[1] + q[2] * q[2]) / q[0] + 0.5 * q[0] * vt2);
+}
+
 }  // namespace aeroel::flow
