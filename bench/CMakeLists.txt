@@ -9,6 +9,11 @@ target_link_libraries(bench_flow PRIVATE aeroel_solver)
 add_test(NAME bench_flow COMMAND bench_flow)
 set_tests_properties(bench_flow PROPERTIES LABELS benchmark RUN_SERIAL TRUE)
 
+add_executable(bench_unsteady bench_unsteady.cc)
+target_link_libraries(bench_unsteady PRIVATE aeroel_solver)
+add_test(NAME bench_unsteady COMMAND bench_unsteady)
+set_tests_properties(bench_unsteady PROPERTIES LABELS benchmark RUN_SERIAL TRUE)
+
 # Not under ctest: about a minute (three levels), and the flow issue's criterion does not hold
 # yet (README, "The steady Euler solver").
 add_executable(grid_convergence grid_convergence.cc)

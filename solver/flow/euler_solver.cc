@@ -542,17 +542,21 @@ void EulerSolver::solve_source_factor() {
 
 EulerSolver::StepResult EulerSolver::step(FlowState& s, const FlowState& now,
                                           const FlowState* before, double dt, int subiterations,
-                                          int step_index, double time) {
+                                          double dtau_ref, int step_index, double time) {
   time_accurate_ = true;
   // Eq. (11): theta = 1, phi = 1/2 (three-point backward), phi = 0 on the first step. Its
   // implicit equation R*(Q) = R(Q) - [(1 + phi) Q - (1 + 2 phi) Q^n + phi Q^(n-1)] / dt = 0
-  // is solved by sub-iterations in a pseudo-time tau with the steady local step dtau
-  // (dual time stepping): [I + h (delta_xi A^ + delta_eta B^ - D^)] dQ = h R*, with
+  // is solved by sub-iterations in a pseudo-time tau with the local step
+  // dtau = dtau_ref / (1 + sqrt(J)) (dual time stepping): [I + h (delta_xi A^ + delta_eta B^ - D^)] dQ = h R*, with
   // h = dtau / (1 + (1 + phi) dtau / dt). Where dtau >> dt this is the Newton iteration of
   // eq. (13) (h -> dt / (1 + phi)); near the wall, where the cells are small, the smaller h
   // keeps the factorization error of eq. (16) from stalling the sub-iterations.
   const double phi = before ? 0.5 : 0.0;
-  for (int i = 0; i < grid_.size(); ++i) h_[i] = h_local_[i] / (1.0 + (1.0 + phi) * h_local_[i] / dt);
+  const double pseudo_scale = dtau_ref / settings_.dt_ref;
+  for (int i = 0; i < grid_.size(); ++i) {
+    const double dtau = pseudo_scale * h_local_[i];
+    h_[i] = dtau / (1.0 + (1.0 + phi) * dtau / dt);
+  }
   StepResult result;
   for (int sub = 0; sub < subiterations; ++sub) {
     primitives(s);

@@ -100,11 +100,12 @@ class EulerSolver {
   };
   // One physical step of eq. (11) from `now` (t^n, frame of t^n) and `before` (t^(n-1), or
   // null on the first step: Euler implicit) to t^(n+1) with the frame already set to
-  // t^(n+1): `subiterations` Newton sub-iterations of eq. (13) on `state` (start: a copy of
-  // `now`) through the factored operator of eq. (16) and (I - h D^). Time-accurate boundary
-  // conditions from then on. Throws SolverError(step_index, time, ...) on divergence.
+  // t^(n+1): `subiterations` sub-iterations of eq. (13) in pseudo-time with the local step
+  // dtau_ref / (1 + sqrt(J)) on `state` (start: a copy of `now`) through the factored
+  // operator of eq. (16) and (I - h D^). Time-accurate boundary conditions from then on.
+  // Throws SolverError(step_index, time, ...) on divergence.
   StepResult step(FlowState& state, const FlowState& now, const FlowState* before, double dt,
-                  int subiterations, int step_index, double time);
+                  int subiterations, double dtau_ref, int step_index, double time);
 
   // The residual R (per unit J^-1) at every interior point, 4 per point; zero at the
   // boundary rows. For freestream-preservation tests.

@@ -165,7 +165,8 @@ UnsteadyResult simulate_motion(const grid::StructuredGrid& grid, double mach, do
     solver.set_frame(motion.frame(t, mach));
     state = now;
     const EulerSolver::StepResult r =
-        solver.step(state, now, n > 1 ? &before : nullptr, dt, settings.subiterations, n, t);
+        solver.step(state, now, n > 1 ? &before : nullptr, dt, settings.subiterations,
+                    settings.pseudo_dt_ref, n, t);
     std::swap(before, now);
     std::swap(now, state);
     const double drop = r.last_correction > 0.0 && r.first_correction > 0.0

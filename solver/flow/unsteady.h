@@ -40,10 +40,16 @@ struct Motion {
 
 struct UnsteadySettings {
   double dt = 0.0;            // physical time step; 0: period / steps_per_cycle
-  int steps_per_cycle = 360;  // harmonic motions
+  int steps_per_cycle = 180;  // harmonic motions
   int cycles = 3;             // harmonic motions; ramp and constant-speed plunge: see steps
   int steps = 0;              // total steps when not harmonic
-  int subiterations = 4;      // Newton sub-iterations per physical step (notes sec. 3)
+  // Sub-iterations per physical step (notes sec. 3) in a pseudo-time with the local step
+  // pseudo_dt_ref / (1 + sqrt(J)). The defaults make the step second-order accurate: on
+  // agard-ct3 at 90, 180, 360 steps per cycle the observed order of C_l(t) is 1.97 with 30
+  // sub-iterations (1.12 with 4, 2.09 with 40); fewer leave a sub-iteration error that
+  // accumulates over the cycle (0.0019 in C_l with 16 at 180 steps per cycle).
+  int subiterations = 30;
+  double pseudo_dt_ref = 15.0;
 };
 
 struct UnsteadySample {
