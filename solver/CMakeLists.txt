@@ -14,6 +14,7 @@ add_library(aeroel_solver
   flow/pentadiagonal.cc
   flow/euler_solver.cc
   flow/unsteady.cc
+  aeroelastic/section_flow.cc
 )
 target_include_directories(aeroel_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aeroel_solver PUBLIC Eigen3::Eigen)

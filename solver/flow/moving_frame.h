@@ -44,6 +44,31 @@ struct FrameMotion {
   }
 };
 
+// The frame of a rigid airfoil pitching about the body point (pivot_x, pivot_y) and plunging
+// (notes sec. 2): incidence alpha nose up (the airfoil turns clockwise: angle = -alpha,
+// omega = -alpha_dot), plunge h positive down (the pivot is at inertial y = pivot_y - h).
+// `incidence` is the whole incidence, freestream angle included when the caller's inertial
+// freestream is horizontal.
+inline FrameMotion rigid_airfoil_frame(double incidence, double alpha_dot, double alpha_ddot,
+                                       double h, double h_dot, double h_ddot, double pivot_x,
+                                       double pivot_y) {
+  FrameMotion f;
+  f.angle = -incidence;
+  f.omega = -alpha_dot;
+  f.omega_dot = -alpha_ddot;
+  f.origin_hat_x = pivot_x;
+  f.origin_hat_y = pivot_y;
+  f.origin_x = pivot_x;
+  f.origin_y = pivot_y - h;
+  const auto v = f.to_frame(0.0, -h_dot);
+  const auto a = f.to_frame(0.0, -h_ddot);
+  f.vx = v[0];
+  f.vy = v[1];
+  f.ax = a[0];
+  f.ay = a[1];
+  return f;
+}
+
 // Eq. (3): V_t = V_j + omega x r^, at r^ = (rx, ry) from the frame origin.
 inline std::array<double, 2> transformation_velocity(const FrameMotion& f, double rx, double ry) {
   return {f.vx - f.omega * ry, f.vy + f.omega * rx};

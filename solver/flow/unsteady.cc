@@ -77,23 +77,8 @@ Kinematics kinematics(const Motion& m, double t, double mach) {
 
 FrameMotion Motion::frame(double t, double mach) const {
   const Kinematics k = kinematics(*this, t, mach);
-  FrameMotion f;
-  // Nose-up alpha turns the airfoil clockwise (notes sec. 2); the frame's origin is the pivot,
-  // which only the plunge moves (h positive down: inertial y = -h).
-  f.angle = -k.alpha;
-  f.omega = -k.alpha_dot;
-  f.omega_dot = -k.alpha_ddot;
-  f.origin_hat_x = pivot_x;
-  f.origin_hat_y = pivot_y;
-  f.origin_x = pivot_x;
-  f.origin_y = pivot_y - k.h;
-  const auto v = f.to_frame(0.0, -k.h_dot);
-  const auto a = f.to_frame(0.0, -k.h_ddot);
-  f.vx = v[0];
-  f.vy = v[1];
-  f.ax = a[0];
-  f.ay = a[1];
-  return f;
+  return rigid_airfoil_frame(k.alpha, k.alpha_dot, k.alpha_ddot, k.h, k.h_dot, k.h_ddot, pivot_x,
+                             pivot_y);
 }
 
 double Motion::alpha(double t, double mach) const { return kinematics(*this, t, mach).alpha; }

@@ -13,3 +13,4 @@ aeroel_test(steady_euler_test validation flow/steady_euler_test.cc LIBS aeroel_s
 target_compile_definitions(steady_euler_test PRIVATE AEROEL_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 aeroel_test(unsteady_test validation flow/unsteady_test.cc LIBS aeroel_solver)
 target_compile_definitions(unsteady_test PRIVATE AEROEL_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+aeroel_test(section_flow_test validation aeroelastic/section_flow_test.cc LIBS aeroel_solver)
