@@ -14,6 +14,10 @@ target_link_libraries(bench_unsteady PRIVATE aeroel_solver)
 add_test(NAME bench_unsteady COMMAND bench_unsteady)
 set_tests_properties(bench_unsteady PROPERTIES LABELS benchmark RUN_SERIAL TRUE)
 
+# Not under ctest (about 80 s; with --search several minutes more): README, "Typical section".
+add_executable(bench_aeroelastic bench_aeroelastic.cc)
+target_link_libraries(bench_aeroelastic PRIVATE aeroel_solver)
+
 # Not under ctest: about a minute (three levels), and the flow issue's criterion does not hold
 # yet (README, "The steady Euler solver").
 add_executable(grid_convergence grid_convergence.cc)

@@ -15,6 +15,8 @@ add_library(aeroel_solver
   flow/euler_solver.cc
   flow/unsteady.cc
   aeroelastic/section_flow.cc
+  aeroelastic/theodorsen.cc
+  aeroelastic/flutter_search.cc
 )
 target_include_directories(aeroel_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aeroel_solver PUBLIC Eigen3::Eigen)

@@ -1,0 +1,59 @@
+#include "solver/aeroelastic/flutter_search.h"
+
+#include <cmath>
+
+namespace aeroel::aeroelastic {
+
+namespace {
+
+bool unstable(const FlutterRun& r) { return r.response.growth_rate > 0.0; }
+
+}  // namespace
+
+FlutterSearchResult flutter_search(const grid::StructuredGrid& grid, double gamma,
+                                   const structure::TypicalSection& section,
+                                   const structure::SectionState& initial,
+                                   const flow::SteadySettings& numerics,
+                                   const SectionFlowSettings& settings,
+                                   const FlutterSearchSettings& search,
+                                   const ProgressCallback& run_progress,
+                                   const std::function<void(const FlutterRun&)>& on_run) {
+  FlutterSearchResult result;
+  auto run = [&](double u_star) {
+    structure::TypicalSection s = section;
+    s.u_star = u_star;
+    const SectionFlowResult r =
+        simulate_section_flow(grid, gamma, s, initial, numerics, settings, run_progress);
+    const FlutterRun fr{u_star, r.response, static_cast<int>(r.samples.size()) - 1};
+    result.runs.push_back(fr);
+    if (on_run) on_run(fr);
+    return fr;
+  };
+  FlutterRun low = run(search.u_min), high = run(search.u_max);
+  if (unstable(low) || !unstable(high)) {
+    result.reason = unstable(low) ? "already unstable at u_min" : "still stable at u_max";
+    return result;
+  }
+  while (high.u_star - low.u_star > 2.0 * search.tolerance &&
+         static_cast<int>(result.runs.size()) < search.max_runs) {
+    const FlutterRun mid = run(0.5 * (low.u_star + high.u_star));
+    (unstable(mid) ? high : low) = mid;
+  }
+  result.found = true;
+  result.bracket_low = low.u_star;
+  result.bracket_high = high.u_star;
+  const bool fitted = !low.response.hit_alpha_limit && !high.response.hit_alpha_limit &&
+                      low.response.peaks >= 3 && high.response.peaks >= 3;
+  if (fitted) {
+    const double s0 = low.response.growth_rate, s1 = high.response.growth_rate;
+    const double w = s0 / (s0 - s1);  // sigma = 0 between the two
+    result.flutter_u_star = low.u_star + w * (high.u_star - low.u_star);
+    result.flutter_frequency = low.response.frequency + w * (high.response.frequency - low.response.frequency);
+  } else {
+    result.flutter_u_star = 0.5 * (low.u_star + high.u_star);
+    result.flutter_frequency = low.response.frequency;
+  }
+  return result;
+}
+
+}  // namespace aeroel::aeroelastic

@@ -1,0 +1,52 @@
+// Flutter search: the coupled section of section_flow.h run at several reduced speeds U*,
+// the flutter speed located where the growth rate sigma of the alpha envelope changes sign.
+//
+// Runs at both ends of [u_min, u_max] must bracket the sign change (sigma < 0 at u_min,
+// sigma > 0 or a stop at the alpha limit at u_max). The bracket is then halved until it is
+// narrower than 2 tolerance (bisection: the sigma of a run stopped at the alpha limit is
+// not comparable with an envelope fit, so secant steps would be misled). The flutter U* is
+// interpolated linearly in sigma between the final bracket's ends when both have an
+// envelope fit (else the bracket's midpoint), and the flutter frequency likewise from their
+// measured frequencies.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "solver/aeroelastic/section_flow.h"
+
+namespace aeroel::aeroelastic {
+
+struct FlutterSearchSettings {
+  double u_min = 4.0, u_max = 8.0;
+  double tolerance = 0.05;  // half-width of the final bracket in U*
+  int max_runs = 12;
+};
+
+struct FlutterRun {
+  double u_star = 0.0;
+  ResponseAnalysis response;
+  int steps = 0;
+};
+
+struct FlutterSearchResult {
+  bool found = false;
+  std::string reason;  // when not found
+  double flutter_u_star = 0.0;
+  double flutter_frequency = 0.0;  // rad per unit t (c/a_inf)
+  double bracket_low = 0.0, bracket_high = 0.0;
+  std::vector<FlutterRun> runs;  // in the order they were made
+};
+
+// Called after every run; `run_progress` is handed to each run (its Progress counts that
+// run's steps), `on_run` sees each finished run.
+FlutterSearchResult flutter_search(const grid::StructuredGrid& grid, double gamma,
+                                   const structure::TypicalSection& section,
+                                   const structure::SectionState& initial,
+                                   const flow::SteadySettings& numerics,
+                                   const SectionFlowSettings& settings,
+                                   const FlutterSearchSettings& search,
+                                   const ProgressCallback& run_progress = {},
+                                   const std::function<void(const FlutterRun&)>& on_run = {});
+
+}  // namespace aeroel::aeroelastic
