@@ -14,3 +14,5 @@ target_compile_definitions(steady_euler_test PRIVATE AEROEL_SHARED_DATA="${PROJE
 aeroel_test(unsteady_test validation flow/unsteady_test.cc LIBS aeroel_solver)
 target_compile_definitions(unsteady_test PRIVATE AEROEL_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 aeroel_test(section_flow_test validation aeroelastic/section_flow_test.cc LIBS aeroel_solver)
+aeroel_test(theodorsen_test unit aeroelastic/theodorsen_test.cc LIBS aeroel_solver)
+aeroel_test(flutter_search_test validation aeroelastic/flutter_search_test.cc LIBS aeroel_solver)
