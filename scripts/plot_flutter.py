@@ -61,7 +61,7 @@ def main():
     if args.theodorsen:
         x = px(args.theodorsen)
         out.append(f'<line x1="{x:.1f}" y1="{T}" x2="{x:.1f}" y2="{T + h}" stroke="#2ca02c" stroke-dasharray="2,2"/>')
-        out.append(f'<text x="{x + 4:.1f}" y="{T + 12}" font-size="10" fill="#2ca02c">Theodorsen {args.theodorsen:.2f}</text>')
+        out.append(f'<text x="{x + 4:.1f}" y="{T + 12}" font-size="10" fill="#2ca02c">Theodorsen, incompressible: {args.theodorsen:.2f}</text>')
     for n, (path, rows) in enumerate(sets):
         color = COLORS[n % len(COLORS)]
         pts = " ".join(f"{px(u):.1f},{py(s):.1f}" for u, s, *_ in rows)
