@@ -4,11 +4,13 @@
 // wall times and the cost of a coupled step relative to a flow step (budget 1.1).
 //   bench_aeroelastic [--search RUNS.csv]   also time the flutter search over U* in [4, 8] at
 //                                           M = 0.5, writing its runs for plot_flutter.py
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <numbers>
+#include <vector>
 
 #include "solver/aeroelastic/flutter_search.h"
 #include "solver/flow/unsteady.h"
@@ -35,8 +37,9 @@ int main(int argc, char** argv) {
   const double coupled_s = std::chrono::duration<double>(clock::now() - released).count();
   const int steps = static_cast<int>(coupled.samples.size()) - 1;
 
-  // The flow alone, same dt and sub-iterations: a prescribed pitch of 1 deg at the coupled
-  // run's dominant frequency.
+  // Cost of a step, coupled against the flow alone with the same dt and sub-iterations (a
+  // prescribed pitch of 1 deg at the coupled run's frequency): two pitch periods of each,
+  // alternated three times, medians (the machine's load drifts between runs).
   flow::Motion m;
   m.alpha_mean_rad = 5.0 * std::numbers::pi / 180.0;
   m.alpha_amplitude_rad = 1.0 * std::numbers::pi / 180.0;
@@ -46,24 +49,40 @@ int main(int argc, char** argv) {
   u.pseudo_dt_ref = settings.pseudo_dt_ref;
   const double period = 2.0 * std::numbers::pi / m.angular_frequency(section.mach);
   u.steps_per_cycle = static_cast<int>(std::lround(period / coupled.dt));
-  u.cycles = std::max(1, static_cast<int>(std::lround(double(steps) / u.steps_per_cycle)));
-  auto flow_start = clock::now(), flow_released = flow_start;
-  const flow::UnsteadyResult alone = flow::simulate_motion(
-      g, section.mach, 1.4, m, {}, u, {},
-      [&](const flow::UnsteadySample& s, const flow::EulerSolver&, const flow::FlowState&) {
-        if (s.step == 0) flow_released = clock::now();
-      });
-  const double flow_s = std::chrono::duration<double>(clock::now() - flow_released).count();
-  const int flow_steps = static_cast<int>(alone.samples.size()) - 1;
-
-  const double per_coupled = coupled_s / steps, per_flow = flow_s / flow_steps;
+  u.cycles = 1;
+  aeroelastic::SectionFlowSettings short_run = settings;
+  short_run.periods = 2.0;
+  std::vector<double> per_coupled, per_flow;
+  for (int rep = 0; rep < 3; ++rep) {
+    auto t0 = clock::now(), t1 = t0;
+    const auto c = aeroelastic::simulate_section_flow(
+        g, 1.4, section, initial, {}, short_run, {},
+        [&](const aeroelastic::SectionFlowSample& s) {
+          if (s.step == 0) t1 = clock::now();
+        });
+    per_coupled.push_back(std::chrono::duration<double>(clock::now() - t1).count() /
+                          (c.samples.size() - 1));
+    auto f0 = clock::now(), f1 = f0;
+    const auto a = flow::simulate_motion(
+        g, section.mach, 1.4, m, {}, u, {},
+        [&](const flow::UnsteadySample& s, const flow::EulerSolver&, const flow::FlowState&) {
+          if (s.step == 0) f1 = clock::now();
+        });
+    per_flow.push_back(std::chrono::duration<double>(clock::now() - f1).count() /
+                       (a.samples.size() - 1));
+  }
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  const double pc = median(per_coupled), pf = median(per_flow);
   std::printf("pitch-plunge-u4, %d x %d grid, %d sub-iterations: %d coupled steps (10 pitch "
-              "periods) in %.1f s, %.4f s per step (%s, sigma %.5f)\n",
-              g.nj, g.nk, settings.subiterations, steps, coupled_s, per_coupled,
+              "periods) in %.1f s (%s, sigma %.5f)\n",
+              g.nj, g.nk, settings.subiterations, steps, coupled_s,
               coupled.response.classification.c_str(), coupled.response.growth_rate);
-  std::printf("flow alone (prescribed pitch, same dt): %d steps in %.1f s, %.4f s per step\n",
-              flow_steps, flow_s, per_flow);
-  std::printf("coupled / flow step: %.3f (budget 1.1)\n", per_coupled / per_flow);
+  std::printf("per step, median of 3 alternated runs of 2 periods: coupled %.4f s, flow alone "
+              "%.4f s (%d steps per run)\n", pc, pf, u.steps_per_cycle);
+  std::printf("coupled / flow step: %.3f (budget 1.1)\n", pc / pf);
   if (search) {
     const auto t0 = clock::now();
     std::FILE* csv = std::fopen(argv[2], "w");
