@@ -48,6 +48,10 @@ std::string_view Case::kind() const {
   return std::visit([](const auto& c) -> std::string_view { return c.kind; }, body);
 }
 
+std::string_view Case::time_unit() const {
+  return std::visit([](const auto& c) -> std::string_view { return c.time_unit; }, body);
+}
+
 const std::string& Case::name() const {
   return std::visit([](const auto& c) -> const std::string& { return c.name; }, body);
 }

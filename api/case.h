@@ -22,6 +22,8 @@ struct Case {
   CaseBody body;
 
   std::string_view kind() const;
+  // The unit of the kind's simulated time: "s" (structure), "c/a_inf" (flow).
+  std::string_view time_unit() const;
   const std::string& name() const;
   // The case with every default written out: re-parsing it gives the same case.
   const Json& filled() const;

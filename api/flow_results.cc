@@ -1,8 +1,10 @@
 #include "api/flow_results.h"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <numbers>
 
 namespace aeroel::api {
 
@@ -14,14 +16,17 @@ void append(std::string& out, const char* format, double value) {
   out += buffer;
 }
 
-// Points in VTK order (j fastest, the ring closed by j = nj), as "x y 0" triples.
-std::string vts_points(const grid::StructuredGrid& g) {
+// Points in VTK order (j fastest, the ring closed by j = nj), as "x y 0" triples; `frame`,
+// if given, places them at their inertial positions.
+std::string vts_points(const grid::StructuredGrid& g, const flow::FrameMotion* frame) {
   std::string out;
   for (int k = 0; k < g.nk; ++k) {
     for (int jj = 0; jj <= g.nj; ++jj) {
       const int i = g.index(jj % g.nj, k);
-      append(out, "%.9g ", g.x[i]);
-      append(out, "%.9g 0\n", g.y[i]);
+      const std::array<double, 2> p =
+          frame ? frame->position(g.x[i], g.y[i]) : std::array<double, 2>{g.x[i], g.y[i]};
+      append(out, "%.9g ", p[0]);
+      append(out, "%.9g 0\n", p[1]);
     }
   }
   return out;
@@ -34,9 +39,10 @@ std::string vts_header(const grid::StructuredGrid& g) {
          "<StructuredGrid WholeExtent=\"" + extent + "\">\n<Piece Extent=\"" + extent + "\">\n";
 }
 
-std::string vts_footer(const grid::StructuredGrid& g) {
+std::string vts_footer(const grid::StructuredGrid& g, const flow::FrameMotion* frame = nullptr) {
   return "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n" +
-         vts_points(g) + "</DataArray>\n</Points>\n</Piece>\n</StructuredGrid>\n</VTKFile>\n";
+         vts_points(g, frame) +
+         "</DataArray>\n</Points>\n</Piece>\n</StructuredGrid>\n</VTKFile>\n";
 }
 
 // One point-data array, `components` values per point from `value(i, c)`.
@@ -99,6 +105,64 @@ std::string surface_csv(const grid::StructuredGrid& g, const std::vector<double>
   return out;
 }
 
+std::string motion_series_header() { return "t,alpha_deg,h_over_c,cl,cd,cm\n"; }
+
+std::string motion_series_row(const flow::UnsteadySample& s) {
+  char buffer[200];
+  std::snprintf(buffer, sizeof buffer, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", s.t, s.alpha_deg,
+                s.h, s.cl, s.cd, s.cm);
+  return buffer;
+}
+
+std::string snapshot_name(long step) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "flow_%04ld.vts", step);
+  return buffer;
+}
+
+Json motion_summary(const FlowCase& c, const flow::UnsteadyResult& result,
+                    const Json& snapshots, double wall_time_s) {
+  const bool harmonic = c.harmonic();
+  const auto or_null = [&](double v) { return harmonic ? Json(v) : Json(nullptr); };
+  Json s = Json::object();
+  s["kind"] = "flow";
+  s["name"] = c.name;
+  s["status"] = "completed";
+  s["airfoil"] = c.airfoil_label;
+  s["mach"] = c.conditions.mach;
+  s["motion"] = c.motion_type;
+  s["alpha_deg"] = c.motion->alpha_mean_rad * 180.0 / std::numbers::pi;
+  s["grid"] = {c.grid.nj, c.grid.nk};
+  s["moment_point"] = {c.settings.moment_x, c.settings.moment_y};
+  s["time_unit"] = FlowCase::time_unit;
+  s["cycles"] = harmonic ? Json(c.unsteady.cycles) : Json(nullptr);
+  s["steps_per_cycle"] = harmonic ? Json(result.steps_per_cycle) : Json(nullptr);
+  s["period"] = harmonic ? Json(result.period) : Json(nullptr);
+  s["steps"] = result.samples.empty() ? 0 : result.samples.back().step;
+  s["t_end"] = result.samples.empty() ? 0.0 : result.samples.back().t;
+  s["subiterations"] = c.unsteady.subiterations;
+  s["cl_mean"] = or_null(result.cl.mean);
+  s["cl_amplitude"] = or_null(result.cl.amplitude);
+  s["cl_phase_deg"] = or_null(result.cl.phase_deg);
+  s["cm_mean"] = or_null(result.cm.mean);
+  s["cm_amplitude"] = or_null(result.cm.amplitude);
+  s["cm_phase_deg"] = or_null(result.cm.phase_deg);
+  if (!result.samples.empty()) {
+    const flow::UnsteadySample& last = result.samples.back();
+    s["final"] = {{"t", last.t}, {"alpha_deg", last.alpha_deg}, {"h_over_c", last.h},
+                  {"cl", last.cl}, {"cd", last.cd}, {"cm", last.cm}};
+  }
+  s["steady_start"] = {{"iterations", result.initial.iterations},
+                       {"residual_drop_orders", result.initial.residual_drop_orders},
+                       {"converged", result.initial.converged},
+                       {"cl", result.initial.coefficients.cl},
+                       {"cd", result.initial.coefficients.cd},
+                       {"cm", result.initial.coefficients.cm}};
+  s["snapshots"] = snapshots;
+  s["wall_time_s"] = wall_time_s;
+  return s;
+}
+
 std::string grid_vts(const grid::StructuredGrid& g) { return vts_header(g) + vts_footer(g); }
 
 std::string flow_vts(const grid::StructuredGrid& g, const flow::FlowState& state,
@@ -121,6 +185,49 @@ std::string flow_vts(const grid::StructuredGrid& g, const flow::FlowState& state
   });
   out += vts_array(g, "cp", 1, [&](int i, int) { return (p_at(i) - 1.0 / gamma) / q_inf; });
   return out + "</PointData>\n" + vts_footer(g);
+}
+
+std::string flow_vts(const grid::StructuredGrid& g, const flow::FlowState& state,
+                     const flow::FlowConditions& conditions, const flow::FrameMotion& frame) {
+  const double gamma = conditions.gamma, q_inf = 0.5 * conditions.mach * conditions.mach;
+  const auto vt_at = [&](int i) {
+    return flow::transformation_velocity(frame, g.x[i] - frame.origin_hat_x,
+                                         g.y[i] - frame.origin_hat_y);
+  };
+  // Eq. (8): e^ = p/(gamma-1) + rho |V^|^2/2 - rho |V_t|^2/2.
+  auto p_at = [&](int i) {
+    const double* q = &state.q[4 * i];
+    const auto vt = vt_at(i);
+    return (gamma - 1.0) * (q[3] - 0.5 * (q[1] * q[1] + q[2] * q[2]) / q[0] +
+                            0.5 * q[0] * (vt[0] * vt[0] + vt[1] * vt[1]));
+  };
+  // V = V^ + V_t (eq. 2), in the frame's basis, then inertial axes.
+  const auto velocity = [&](int i, bool absolute) {
+    const double* q = &state.q[4 * i];
+    double u = q[1] / q[0], v = q[2] / q[0];
+    if (absolute) {
+      const auto vt = vt_at(i);
+      u += vt[0];
+      v += vt[1];
+    }
+    return frame.to_inertial(u, v);
+  };
+  std::string out = vts_header(g) + "<PointData Scalars=\"density\" Vectors=\"velocity\">\n";
+  out += vts_array(g, "density", 1, [&](int i, int) { return state.q[4 * i]; });
+  out += vts_array(g, "velocity", 3, [&](int i, int c) {
+    return c < 2 ? velocity(i, true)[static_cast<std::size_t>(c)] : 0.0;
+  });
+  out += vts_array(g, "relative_velocity", 3, [&](int i, int c) {
+    return c < 2 ? velocity(i, false)[static_cast<std::size_t>(c)] : 0.0;
+  });
+  out += vts_array(g, "pressure", 1, [&](int i, int) { return p_at(i); });
+  out += vts_array(g, "mach", 1, [&](int i, int) {
+    const double* q = &state.q[4 * i];
+    const double speed = std::hypot(q[1], q[2]) / q[0];
+    return speed / std::sqrt(gamma * p_at(i) / q[0]);
+  });
+  out += vts_array(g, "cp", 1, [&](int i, int) { return (p_at(i) - 1.0 / gamma) / q_inf; });
+  return out + "</PointData>\n" + vts_footer(g, &frame);
 }
 
 }  // namespace aeroel::api

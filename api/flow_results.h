@@ -1,15 +1,18 @@
-// Results of a steady flow run as text: summary.json, series.csv (the convergence history),
-// surface.csv (x, y, C_p at every wall point) and VTK XML structured grids (grid.vts,
-// flow.vts) that ParaView opens. No file I/O here; the caller writes the strings.
+// Results of a flow run as text: summary.json, series.csv (the convergence history of a
+// steady run, the time history of a moving airfoil), surface.csv (x, y, C_p at every wall
+// point) and VTK XML structured grids (grid.vts, flow.vts, flow_NNNN.vts) that ParaView
+// opens. No file I/O here; the caller writes the strings.
 //
 // Units: ARC2D's nondimensional ones (method notes sec. 1): lengths in chords, density in
-// rho_inf, velocity in a_inf, pressure in rho_inf a_inf^2 (so p_inf = 1/gamma).
+// rho_inf, velocity in a_inf, pressure in rho_inf a_inf^2 (so p_inf = 1/gamma), time in
+// c/a_inf.
 #pragma once
 
 #include <string>
 
 #include "api/errors.h"
 #include "api/flow_case.h"
+#include "solver/flow/moving_frame.h"
 
 namespace aeroel::api {
 
@@ -23,10 +26,29 @@ std::string flow_series_csv(const flow::SteadyResult& result);
 // (lower surface first).
 std::string surface_csv(const grid::StructuredGrid& grid, const std::vector<double>& cp);
 
+// A moving airfoil's run: "t,alpha_deg,h_over_c,cl,cd,cm" (t in c/a_inf, h positive down),
+// and one row per physical step (step 0: the steady start).
+std::string motion_series_header();
+std::string motion_series_row(const flow::UnsteadySample& sample);
+
+// summary.json of a finished moving-airfoil run: the harmonic results of the last cycle
+// (null unless the motion is harmonic), the steps, the steady start, the snapshots written.
+Json motion_summary(const FlowCase& c, const flow::UnsteadyResult& result,
+                    const Json& snapshots, double wall_time_s);
+
+// "flow_0900.vts": the snapshot file of a physical step.
+std::string snapshot_name(long step);
+
 // The grid alone (grid.vts), and the grid with density, velocity, pressure, Mach number and
 // C_p (flow.vts). The periodic direction is closed by repeating j = 0 at the end.
 std::string grid_vts(const grid::StructuredGrid& grid);
 std::string flow_vts(const grid::StructuredGrid& grid, const flow::FlowState& state,
                      const flow::FlowConditions& conditions);
+// A moving airfoil's flow: `state` is relative to `frame` (moving_frame.h, eq. 2 and 8).
+// Points at their inertial positions; velocity the absolute (inertial) one and
+// relative_velocity the one relative to the airfoil, both in inertial axes; mach relative to
+// the airfoil; pressure from the relative energy of eq. (8).
+std::string flow_vts(const grid::StructuredGrid& grid, const flow::FlowState& state,
+                     const flow::FlowConditions& conditions, const flow::FrameMotion& frame);
 
 }  // namespace aeroel::api

@@ -67,6 +67,33 @@ const Preset kPresets[] = {
   "motion": {"type": "steady"},
   "numerics": {"residual_drop_orders": 8}
 })"},
+    // The paper's Table 1 (prescribed pitching about the quarter chord), after Landon,
+    // AGARD-R-702 (1982), on the default 148 x 51 O-grid, three cycles; alpha(t) =
+    // alpha_mean + alpha_amplitude sin(varpi t), varpi = 2 M k.
+    {{"agard-ct3",
+      "Pitching NACA 0012 (AGARD CT3, Table 1 row 2): M = 0.6, alpha = 4.86 + 2.44 sin(varpi t) "
+      "deg, k = 0.081 about x/c = 0.25, 3 cycles"},
+     R"({
+  "kind": "flow",
+  "name": "agard-ct3",
+  "airfoil": {"naca": "0012"},
+  "flow": {"mach": 0.6, "alpha_deg": 4.86},
+  "motion": {"type": "pitch", "alpha_mean_deg": 4.86, "alpha_amplitude_deg": 2.44,
+             "reduced_frequency": 0.081, "pivot_x": 0.25, "cycles": 3,
+             "snapshot_phases_deg": [0, 90, 180, 270]}
+})"},
+    {{"agard-ct5",
+      "Pitching NACA 0012 (AGARD CT5, Table 1 row 1): M = 0.755, alpha = 0.016 + 2.51 "
+      "sin(varpi t) deg, k = 0.0814 about x/c = 0.25, 3 cycles"},
+     R"({
+  "kind": "flow",
+  "name": "agard-ct5",
+  "airfoil": {"naca": "0012"},
+  "flow": {"mach": 0.755, "alpha_deg": 0.016},
+  "motion": {"type": "pitch", "alpha_mean_deg": 0.016, "alpha_amplitude_deg": 2.51,
+             "reduced_frequency": 0.0814, "pivot_x": 0.25, "cycles": 3,
+             "snapshot_phases_deg": [0, 90, 180, 270]}
+})"},
 };
 
 }  // namespace

@@ -1,5 +1,6 @@
-// Built-in cases: the structural benchmarks of the method notes, section 7, and the steady
-// NACA 0012 flows of AGARD-AR-211.
+// Built-in cases: the structural benchmarks of the method notes, section 7, the steady
+// NACA 0012 flows of AGARD-AR-211 and the pitching NACA 0012 of AGARD-R-702 (the paper's
+// Table 1).
 #pragma once
 
 #include <string_view>

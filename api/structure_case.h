@@ -20,6 +20,7 @@ namespace aeroel::api {
 
 struct StructureCase {
   static constexpr std::string_view kind = "structure";
+  static constexpr std::string_view time_unit = "s";
 
   std::string name;
   Json filled;  // the case with every default written out

@@ -159,6 +159,13 @@ CaseSize size_of(const api::Case& c) {
                   static_cast<long>(body.model.nodes.size()), "time.t_end_s",
                   body.options.t_end, "members"};
         } else if constexpr (std::is_same_v<Body, api::FlowCase>) {
+          if (body.motion) {  // a moving airfoil's steps are its physical time steps
+            const bool harmonic = body.harmonic();
+            return {body.physical_steps(), static_cast<long>(body.grid.nj) * body.grid.nk,
+                    harmonic ? "motion.cycles" : "motion.steps",
+                    harmonic ? body.unsteady.cycles : body.unsteady.steps,
+                    "grid.points_around"};
+          }
           // A steady case's "steps" are its iterations.
           return {static_cast<long>(body.settings.max_iterations),
                   static_cast<long>(body.grid.nj) * body.grid.nk,

@@ -22,7 +22,7 @@ std::string eta(const Progress& p, double elapsed_s) {
   return format_duration(remaining);
 }
 
-std::string counts(const Progress& p, double elapsed_s) {
+std::string counts(const Progress& p, double elapsed_s, std::string_view time_unit) {
   char buffer[160];
   if (!std::isfinite(p.time)) {  // a steady run: iterations, at most total_steps of them
     std::snprintf(buffer, sizeof buffer, "iteration %ld/%ld  elapsed %s  ETA %s (at most)",
@@ -30,8 +30,9 @@ std::string counts(const Progress& p, double elapsed_s) {
                   eta(p, elapsed_s).c_str());
     return buffer;
   }
-  std::snprintf(buffer, sizeof buffer, "step %ld/%ld  t = %.6g s  elapsed %s  ETA %s", p.step,
-                p.total_steps, p.time, format_duration(elapsed_s).c_str(),
+  const std::string unit(time_unit);
+  std::snprintf(buffer, sizeof buffer, "step %ld/%ld  t = %.6g %s  elapsed %s  ETA %s", p.step,
+                p.total_steps, p.time, unit.c_str(), format_duration(elapsed_s).c_str(),
                 eta(p, elapsed_s).c_str());
   return buffer;
 }
@@ -52,7 +53,8 @@ std::string format_duration(double seconds) {
   return buffer;
 }
 
-std::string progress_bar_line(const Progress& p, double elapsed_s, int bar_width) {
+std::string progress_bar_line(const Progress& p, double elapsed_s, int bar_width,
+                              std::string_view time_unit) {
   const double done = std::clamp(fraction_done(p), 0.0, 1.0);
   const int filled = static_cast<int>(done * bar_width);
   std::string bar(static_cast<std::size_t>(bar_width), ' ');
@@ -60,18 +62,21 @@ std::string progress_bar_line(const Progress& p, double elapsed_s, int bar_width
   if (filled < bar_width) bar[static_cast<std::size_t>(filled)] = '>';
   char percent[16];
   std::snprintf(percent, sizeof percent, "%5.1f%%", 100.0 * done);
-  return "[" + bar + "] " + percent + "  " + counts(p, elapsed_s);
+  return "[" + bar + "] " + percent + "  " + counts(p, elapsed_s, time_unit);
 }
 
-std::string progress_plain_line(const Progress& p, double elapsed_s) {
+std::string progress_plain_line(const Progress& p, double elapsed_s, std::string_view time_unit) {
   char percent[16];
   std::snprintf(percent, sizeof percent, "%3ld%%",
                 static_cast<long>(std::floor(100.0 * fraction_done(p))));
-  return std::string("progress ") + percent + "  " + counts(p, elapsed_s);
+  return std::string("progress ") + percent + "  " + counts(p, elapsed_s, time_unit);
 }
 
-ProgressReporter::ProgressReporter(std::ostream& out, bool terminal)
-    : out_(out), terminal_(terminal), start_(std::chrono::steady_clock::now()) {}
+ProgressReporter::ProgressReporter(std::ostream& out, bool terminal, std::string_view time_unit)
+    : out_(out),
+      terminal_(terminal),
+      start_(std::chrono::steady_clock::now()),
+      time_unit_(time_unit) {}
 
 double ProgressReporter::elapsed_s() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
@@ -83,7 +88,7 @@ void ProgressReporter::report(const Progress& p) {
     const auto now = std::chrono::steady_clock::now();
     if (drawn_ && !last && now - last_draw_ < kRedrawInterval) return;
     last_draw_ = now;
-    const std::string line = progress_bar_line(p, elapsed_s());
+    const std::string line = progress_bar_line(p, elapsed_s(), 24, time_unit_);
     // Blanks over the tail of a longer previous line.
     const std::size_t pad = last_width_ > line.size() ? last_width_ - line.size() : 0;
     out_ << '\r' << line << std::string(pad, ' ') << std::flush;
@@ -93,7 +98,7 @@ void ProgressReporter::report(const Progress& p) {
   }
   const long percent = static_cast<long>(std::floor(100.0 * fraction_done(p)));
   if (percent < next_percent_ && !last) return;
-  out_ << progress_plain_line(p, elapsed_s()) << '\n' << std::flush;
+  out_ << progress_plain_line(p, elapsed_s(), time_unit_) << '\n' << std::flush;
   next_percent_ = last ? 1000 : (percent / 10 + 1) * 10;
 }
 

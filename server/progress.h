@@ -6,6 +6,7 @@
 #include <chrono>
 #include <ostream>
 #include <string>
+#include <string_view>
 
 #include "solver/run_control.h"
 
@@ -14,14 +15,17 @@ namespace aeroel::server {
 // "0.4 s", "2 min 05 s", "1 h 02 min".
 std::string format_duration(double seconds);
 
-// The terminal line: "[=====>    ]  52.0%  step 104/200  t = 10.4 s  elapsed 1.2 s  ETA 1.1 s".
-std::string progress_bar_line(const Progress& p, double elapsed_s, int bar_width = 24);
+// The terminal line: "[=====>    ]  52.0%  step 104/200  t = 10.4 s  elapsed 1.2 s  ETA 1.1 s",
+// the simulated time t in `time_unit` (the case kind's: "s", "c/a_inf").
+std::string progress_bar_line(const Progress& p, double elapsed_s, int bar_width = 24,
+                              std::string_view time_unit = "s");
 // The plain line: "progress  50%  step 100/200  t = 10 s  elapsed 0.3 s  ETA 0.3 s".
-std::string progress_plain_line(const Progress& p, double elapsed_s);
+std::string progress_plain_line(const Progress& p, double elapsed_s,
+                                std::string_view time_unit = "s");
 
 class ProgressReporter {
  public:
-  ProgressReporter(std::ostream& out, bool terminal);
+  ProgressReporter(std::ostream& out, bool terminal, std::string_view time_unit = "s");
   void report(const Progress& p);
   // Ends the redrawn line, so what follows starts on a fresh one.
   void finish();
@@ -36,6 +40,7 @@ class ProgressReporter {
   bool drawn_ = false;
   long next_percent_ = 10;
   std::size_t last_width_ = 0;
+  std::string time_unit_;
 };
 
 }  // namespace aeroel::server

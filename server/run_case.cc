@@ -22,8 +22,8 @@ std::string format_g(double x, const char* format = "%.6g") {
 // The command line's sink: case.json, series.csv (streamed), progress on stderr.
 class DirectorySink : public RunSink {
  public:
-  DirectorySink(const std::filesystem::path& dir, RunContext& context)
-      : dir_(dir), context_(context), progress_(context.err, context.err_is_terminal) {}
+  DirectorySink(const std::filesystem::path& dir, RunContext& context, std::string_view time_unit)
+      : dir_(dir), context_(context), progress_(context.err, context.err_is_terminal, time_unit) {}
 
   void begin(const api::Json& filled, const std::string& header) override {
     // Clears what a previous run into the same directory left, so that a stale summary can
@@ -64,6 +64,26 @@ void print_headline(std::ostream& out, const std::filesystem::path& dir, const a
   out << "results in " << dir.string() << ": case.json, summary.json, series.csv";
   for (const std::string& f : files) out << ", " << f;
   out << "\n";
+  if (s["kind"] == "flow" && s.contains("motion")) {
+    out << "steps " << s["steps"].get<long>() << " (t = " << format_g(s["t_end"].get<double>())
+        << " c/a_inf), steady start " << s["steady_start"]["iterations"].get<long>()
+        << " iterations, wall time " << format_g(s["wall_time_s"].get<double>(), "%.3g") << " s\n";
+    if (s["cl_mean"].is_number()) {
+      for (const char* c : {"cl", "cm"}) {
+        const std::string key(c);
+        out << (key == "cl" ? "last cycle: C_l " : "            C_m ")
+            << format_g(s[key + "_mean"].get<double>(), "%.5f") << " + "
+            << format_g(s[key + "_amplitude"].get<double>(), "%.5f") << " sin(varpi t "
+            << format_g(s[key + "_phase_deg"].get<double>(), "%+.2f") << " deg)\n";
+      }
+    } else {
+      const api::Json& f = s["final"];
+      out << "final: C_l " << format_g(f["cl"].get<double>(), "%.5f") << ", C_d "
+          << format_g(f["cd"].get<double>(), "%.5f") << ", C_m "
+          << format_g(f["cm"].get<double>(), "%.5f") << "\n";
+    }
+    return;
+  }
   if (s["kind"] == "flow") {
     out << "iterations " << s["iterations"].get<long>() << ", residual drop "
         << format_g(s["residual_drop_orders"].get<double>(), "%.3g") << " orders, wall time "
@@ -85,7 +105,7 @@ void print_headline(std::ostream& out, const std::filesystem::path& dir, const a
 }  // namespace
 
 int run_case(const api::Case& c, const std::filesystem::path& dir, RunContext& context) {
-  DirectorySink sink(dir, context);
+  DirectorySink sink(dir, context, c.time_unit());
   const RunOutcome outcome = run(c, sink);
   sink.end(outcome.summary);
   switch (outcome.status) {

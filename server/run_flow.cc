@@ -1,6 +1,8 @@
 #include "server/run_flow.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include "api/flow_results.h"
@@ -16,9 +18,79 @@ std::string series_row(const flow::IterationRecord& r) {
   return buffer;
 }
 
+// A moving airfoil: the steady start, then one series row per physical step (streamed),
+// snapshots at the requested steps and the final state's files.
+RunOutcome run_motion(const api::FlowCase& c, RunSink& sink) {
+  sink.begin(c.filled, api::motion_series_header());
+  const auto start = std::chrono::steady_clock::now();
+  const auto wall_time_s = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  const grid::StructuredGrid g = grid::make_ogrid(c.airfoil(), c.grid);
+  const long total = c.physical_steps();
+  const std::vector<long> snapshot_steps = c.snapshot_steps();
+  const long last_cycle_start = (c.unsteady.cycles - 1L) * c.unsteady.steps_per_cycle;
+  api::Json snapshots = api::Json::array();
+  const auto on_sample = [&](const flow::UnsteadySample& s, const flow::EulerSolver& solver,
+                             const flow::FlowState& state) {
+    sink.sample(s.step, s.t, api::motion_series_row(s));
+    const bool snapshot = std::binary_search(snapshot_steps.begin(), snapshot_steps.end(),
+                                             static_cast<long>(s.step));
+    if (!snapshot && s.step != total) return;
+    const std::string vts =
+        api::flow_vts(g, state, c.conditions, c.motion->frame(s.t, c.conditions.mach));
+    if (snapshot) {
+      const std::string name = api::snapshot_name(s.step);
+      sink.file(name, "application/xml", vts);
+      const double phase = 360.0 * static_cast<double>(s.step - last_cycle_start) /
+                           static_cast<double>(c.unsteady.steps_per_cycle);
+      snapshots.push_back({{"step", s.step}, {"t", s.t}, {"phase_deg", phase},
+                           {"alpha_deg", s.alpha_deg}, {"h_over_c", s.h}, {"file", name}});
+    }
+    if (s.step == total) {
+      sink.file("surface.csv", "text/csv", api::surface_csv(g, solver.surface_cp(state)));
+      sink.file("flow.vts", "application/xml", vts);
+    }
+  };
+  RunOutcome outcome;
+  const auto stopped = [&](const char* status) {
+    return api::Json{{"kind", "flow"}, {"name", c.name}, {"status", status},
+                     {"motion", c.motion_type}, {"time_unit", api::FlowCase::time_unit},
+                     {"steps", outcome.steps}, {"wall_time_s", wall_time_s()}};
+  };
+  flow::UnsteadyResult result;
+  try {
+    result = flow::simulate_motion(
+        g, c.conditions.mach, c.conditions.gamma, *c.motion, c.settings, c.unsteady,
+        [&](const Progress& p) {
+          outcome.steps = p.step;
+          return sink.progress(p);
+        },
+        on_sample);
+  } catch (const SolverError& e) {
+    outcome.status = RunStatus::Failed;
+    outcome.error = describe(e, api::FlowCase::time_unit);
+    // A failure of the steady start (no time yet) has taken no physical step.
+    outcome.steps = std::isfinite(e.time()) ? e.step() - 1 : 0;
+    outcome.summary = stopped("failed");
+    outcome.summary["error"] = outcome.error;
+    return outcome;
+  } catch (const Cancelled& e) {
+    outcome.status = RunStatus::Cancelled;
+    outcome.steps = e.step();
+    outcome.summary = stopped("cancelled");
+    return outcome;
+  }
+  sink.file("grid.vts", "application/xml", api::grid_vts(g));
+  outcome.steps = result.samples.empty() ? 0 : result.samples.back().step;
+  outcome.summary = api::motion_summary(c, result, snapshots, wall_time_s());
+  return outcome;
+}
+
 }  // namespace
 
 RunOutcome run_flow(const api::FlowCase& c, RunSink& sink) {
+  if (c.motion) return run_motion(c, sink);
   sink.begin(c.filled, "iteration,residual,cl,cd,cm\n");
   const auto start = std::chrono::steady_clock::now();
   const auto wall_time_s = [&] {
@@ -43,7 +115,7 @@ RunOutcome run_flow(const api::FlowCase& c, RunSink& sink) {
     }, [&](const flow::SteadyResult& partial) { stream(partial); });
   } catch (const SolverError& e) {
     outcome.status = RunStatus::Failed;
-    outcome.error = describe(e);
+    outcome.error = describe(e, api::FlowCase::time_unit);
     outcome.steps = e.step() - 1;
     outcome.summary = {{"kind", "flow"}, {"name", c.name}, {"status", "failed"},
                        {"error", outcome.error}, {"iterations", outcome.steps},

@@ -5,8 +5,11 @@
 
 namespace aeroel::server {
 
-// A steady flow case: the grid, the iterations (one series row each: iteration, residual,
-// C_l, C_d, C_m) and the files surface.csv, grid.vts and flow.vts.
+// A flow case. Steady: the iterations (one series row each: iteration, residual, C_l, C_d,
+// C_m) and the files surface.csv, grid.vts and flow.vts of the converged flow. A moving
+// airfoil (flow::simulate_motion): one series row per physical step (t in c/a_inf, alpha,
+// h, C_l, C_d, C_m), progress in physical steps, flow_NNNN.vts at the requested steps, and
+// surface.csv, grid.vts and flow.vts of the final state.
 RunOutcome run_flow(const api::FlowCase& c, RunSink& sink);
 
 }  // namespace aeroel::server

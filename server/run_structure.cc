@@ -29,7 +29,7 @@ RunOutcome run_structure(const api::StructureCase& c, RunSink& sink) {
   } catch (const SolverError& e) {
     outcome.status = RunStatus::Failed;
     outcome.summary = results.failed_summary(wall_time_s(), e);
-    outcome.error = describe(e);
+    outcome.error = describe(e, api::StructureCase::time_unit);
     outcome.steps = e.step() - 1;
     return outcome;
   } catch (const Cancelled& e) {

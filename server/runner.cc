@@ -24,14 +24,14 @@ RunOutcome run(const api::Case& c, RunSink& sink) {
       c.body);
 }
 
-std::string describe(const SolverError& e) {
+std::string describe(const SolverError& e, std::string_view time_unit) {
   if (!std::isfinite(e.time())) {
     return "solver failure at iteration " + std::to_string(e.step()) + ": " + e.reason();
   }
   char t[32];
   std::snprintf(t, sizeof t, "%.6g", e.time());
-  return "solver failure at step " + std::to_string(e.step()) + " (t = " + t +
-         " s): " + e.reason();
+  return "solver failure at step " + std::to_string(e.step()) + " (t = " + t + " " +
+         std::string(time_unit) + "): " + e.reason();
 }
 
 }  // namespace aeroel::server

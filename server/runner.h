@@ -7,6 +7,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "api/case.h"
 #include "solver/run_control.h"
@@ -39,7 +40,8 @@ class RunSink {
 // Solver failures and cancellation are outcomes; what the sink throws propagates.
 RunOutcome run(const api::Case& c, RunSink& sink);
 
-// "solver failure at step 124 (t = 12.4 s): Newton did not converge ..."
-std::string describe(const SolverError& e);
+// "solver failure at step 124 (t = 12.4 s): Newton did not converge ...", the time in
+// `time_unit` (the case kind's: "s", "c/a_inf").
+std::string describe(const SolverError& e, std::string_view time_unit);
 
 }  // namespace aeroel::server

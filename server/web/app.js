@@ -132,8 +132,8 @@ async function refreshHealth() {
 
 // ------------------------------------------------------------------ live plot
 
-// Which columns to draw, from what the series has: the aeroelastic history (alpha, and the
-// lift and moment coefficients) when present; the convergence of a steady flow case
+// Which columns to draw, from what the series has: a moving airfoil's history (alpha, the
+// lift and moment coefficients, the plunge) when present; the convergence of a steady flow case
 // (residual, on a log scale, and cl against the iteration); the energy balance of a
 // structure case else.
 function chooseColumns(columns) {
@@ -141,7 +141,7 @@ function chooseColumns(columns) {
   const has = (c) => columns.includes(c);
   let ys;
   if (has("alpha_deg") || has("alpha")) {
-    ys = [has("alpha_deg") ? "alpha_deg" : "alpha", "cl", "cm", "h"].filter(has);
+    ys = [has("alpha_deg") ? "alpha_deg" : "alpha", "cl", "cm", "h_over_c", "h"].filter(has);
   } else if (has("residual")) {
     ys = ["residual", "cl", "cm"].filter(has);
   } else if (has("total_J")) {

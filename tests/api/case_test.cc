@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <set>
 #include <string>
 
@@ -391,12 +392,45 @@ TEST(PresetTest, EveryPresetValidates) {
     EXPECT_EQ(again.value().filled().dump(), c.value().filled().dump());
   }
   EXPECT_EQ(names, (std::set<std::string>{"cantilever-gravity", "free-chain", "flying-beam",
-                                          "naca0012-subsonic", "naca0012-transonic"}));
+                                          "naca0012-subsonic", "naca0012-transonic",
+                                          "agard-ct3", "agard-ct5"}));
   const Result<Json> unknown = preset("pendulum");
   ASSERT_FALSE(unknown.ok());
   EXPECT_EQ(unknown.errors()[0].rule,
             "unknown preset; valid presets: cantilever-gravity, free-chain, flying-beam, "
-            "naca0012-subsonic, naca0012-transonic");
+            "naca0012-subsonic, naca0012-transonic, agard-ct3, agard-ct5");
+}
+
+// The paper's Table 1 as the issue states it (Landon, AGARD-R-702, cases 3 and 5).
+TEST(PresetTest, PitchingPresetsMatchTable1) {
+  struct Row {
+    const char* name;
+    double mach, alpha_mean_deg, alpha_amplitude_deg, k;
+  };
+  for (const Row& row : {Row{"agard-ct3", 0.6, 4.86, 2.44, 0.081},
+                         Row{"agard-ct5", 0.755, 0.016, 2.51, 0.0814}}) {
+    SCOPED_TRACE(row.name);
+    const Result<Case> parsed = parse_case(preset(row.name).value());
+    ASSERT_TRUE(parsed.ok()) << to_string(parsed.errors().front());
+    const FlowCase& c = std::get<FlowCase>(parsed.value().body);
+    ASSERT_TRUE(c.motion);
+    EXPECT_EQ(c.motion->type, flow::Motion::Type::pitch);
+    EXPECT_EQ(c.conditions.mach, row.mach);
+    const double deg = 180.0 / std::numbers::pi;
+    EXPECT_NEAR(c.motion->alpha_mean_rad * deg, row.alpha_mean_deg, 1e-12);
+    EXPECT_NEAR(c.motion->alpha_amplitude_rad * deg, row.alpha_amplitude_deg, 1e-12);
+    EXPECT_EQ(c.motion->reduced_frequency, row.k);
+    EXPECT_EQ(c.motion->pivot_x, 0.25);
+    EXPECT_EQ(c.settings.moment_x, 0.25);  // C_m about the pivot
+    EXPECT_EQ(c.grid.nj, 148);
+    EXPECT_EQ(c.grid.nk, 51);
+    EXPECT_EQ(c.unsteady.cycles, 3);
+    const long n = flow::UnsteadySettings{}.steps_per_cycle;  // the solver's default
+    EXPECT_EQ(c.unsteady.steps_per_cycle, n);
+    EXPECT_EQ(c.snapshot_steps(), (std::vector<long>{2 * n, 2 * n + n / 4, 2 * n + n / 2,
+                                                     2 * n + 3 * n / 4}));
+    EXPECT_EQ(parsed.value().time_unit(), "c/a_inf");
+  }
 }
 
 TEST(PresetTest, PresetsMatchTheMethodNotes) {
@@ -424,6 +458,30 @@ std::set<std::string> keys_of(const Json& object) {
   return keys;
 }
 
+// A oneOf of whole object schemas (motion: one per type) is a union of formats.
+bool is_union(const Json& schema) {
+  return !schema.contains("properties") && schema.contains("oneOf");
+}
+
+// The one alternative of a union whose properties, required keys and constants the object
+// fits; nullptr if none or several do.
+const Json* fitting_alternative(const Json& schema, const Json& object) {
+  std::vector<const Json*> fits;
+  for (const Json& alternative : schema.at("oneOf")) {
+    const Json& props = alternative.value("properties", Json::object());
+    const auto required =
+        alternative.value("required", Json::array()).get<std::set<std::string>>();
+    bool fit = std::all_of(required.begin(), required.end(),
+                           [&](const std::string& k) { return object.contains(k); });
+    for (auto it = object.begin(); fit && it != object.end(); ++it) {
+      fit = props.contains(it.key()) &&
+            (!props[it.key()].contains("const") || props[it.key()]["const"] == it.value());
+    }
+    if (fit) fits.push_back(&alternative);
+  }
+  return fits.size() == 1 ? fits.front() : nullptr;
+}
+
 // Walks the filled case and the schema together: at every object, the schema's properties
 // are exactly the keys the parser wrote, and a key is required by one iff by the other
 // (`whole` is the complete filled case, to try removing each key). Keys required by the
@@ -441,6 +499,12 @@ void expect_schema_matches(const Json& schema, const Json& filled, const std::st
     return;
   }
   if (!filled.is_object()) return;
+  if (is_union(schema)) {
+    const Json* alternative = fitting_alternative(schema, filled);
+    ASSERT_TRUE(alternative) << "no single alternative fits " << filled.dump();
+    expect_schema_matches(*alternative, filled, pointer, whole);
+    return;
+  }
   ASSERT_TRUE(schema.contains("properties"));
   const Json& properties = schema.at("properties");
   EXPECT_EQ(schema.value("additionalProperties", true), false);
@@ -465,6 +529,50 @@ void expect_schema_matches(const Json& schema, const Json& filled, const std::st
   }
 }
 
+// Every default the schema states is what the parser fills in for a key the document leaves
+// out (`given` is the document at the same place).
+void expect_schema_defaults(const Json& schema, const Json& filled, const Json& given,
+                            const std::string& pointer) {
+  if (!filled.is_object()) return;
+  if (is_union(schema)) {
+    const Json* alternative = fitting_alternative(schema, filled);
+    ASSERT_TRUE(alternative) << pointer;
+    expect_schema_defaults(*alternative, filled, given, pointer);
+    return;
+  }
+  const Json& properties = schema.value("properties", Json::object());
+  for (auto it = filled.begin(); it != filled.end(); ++it) {
+    if (!properties.contains(it.key())) continue;
+    const Json& property = properties.at(it.key());
+    const bool left_out = !given.is_object() || !given.contains(it.key());
+    if (left_out && property.contains("default")) {
+      EXPECT_EQ(property["default"], it.value()) << pointer << "/" << it.key();
+    }
+    const Json& inner = given.is_object() && given.contains(it.key()) ? given[it.key()] : Json();
+    expect_schema_defaults(property, it.value(), inner, pointer + "/" + it.key());
+  }
+}
+
+TEST(SchemaTest, DefaultsAreTheParsersDefaults) {
+  const Json& flow = schema_json()["$defs"]["flow_case"];
+  for (const char* motion :
+       {R"({})", R"({"type": "pitch", "alpha_amplitude_deg": 1, "reduced_frequency": 0.1})",
+        R"({"type": "plunge", "h_amplitude": 0.1, "reduced_frequency": 0.2})",
+        R"({"type": "plunge", "h_rate": 0.05, "ramp_time": 4, "steps": 100, "dt": 0.1})",
+        R"({"type": "ramp", "alpha_rate_deg": 0.2, "ramp_time": 4, "steps": 100, "dt": 0.1})"}) {
+    SCOPED_TRACE(motion);
+    Json document = Json::parse(R"({"kind": "flow", "airfoil": {"naca": "0012"},
+                                    "flow": {"mach": 0.6, "alpha_deg": 2}})");
+    document["motion"] = Json::parse(motion);
+    const Result<Case> c = parse_case(document);
+    ASSERT_TRUE(c.ok()) << to_string(c.errors().front());
+    expect_schema_defaults(flow, c.value().filled(), document, "");
+  }
+  const Json& structure = schema_json()["$defs"]["structure_case"];
+  const Json document = frame_case();
+  expect_schema_defaults(structure, structure_of(document).filled, document, "");
+}
+
 TEST(SchemaTest, IsDraft202012WithOneDefinitionPerKind) {
   const Json& schema = schema_json();
   EXPECT_EQ(schema["$schema"], "https://json-schema.org/draft/2020-12/schema");
@@ -486,9 +594,25 @@ TEST(SchemaTest, StructurePropertiesAreThoseTheParserAccepts) {
 
 TEST(SchemaTest, FlowPropertiesAreThoseTheParserAccepts) {
   const Json& flow = schema_json()["$defs"]["flow_case"];
-  for (const char* name : {"naca0012-subsonic", "naca0012-transonic"}) {
-    SCOPED_TRACE(name);
-    const Json filled = parse_case(preset(name).value()).value().filled();
+  std::vector<Json> documents;
+  for (const char* name : {"naca0012-subsonic", "naca0012-transonic", "agard-ct3", "agard-ct5"}) {
+    documents.push_back(preset(name).value());
+  }
+  // Every motion type, the constant-speed plunge included, with its defaults.
+  Json base = preset("naca0012-subsonic").value();
+  for (const char* motion :
+       {R"({"type": "plunge", "h_amplitude": 0.1, "reduced_frequency": 0.2})",
+        R"({"type": "plunge", "h_rate": 0.05, "ramp_time": 4, "steps": 100, "dt": 0.1})",
+        R"({"type": "ramp", "alpha_rate_deg": 0.2, "ramp_time": 4, "steps": 100, "dt": 0.1})",
+        R"({"type": "pitch", "alpha_amplitude_deg": 1, "reduced_frequency": 0.1})"}) {
+    base["motion"] = Json::parse(motion);
+    documents.push_back(base);
+  }
+  for (const Json& document : documents) {
+    SCOPED_TRACE(document.dump());
+    const Result<Case> c = parse_case(document);
+    ASSERT_TRUE(c.ok()) << to_string(c.errors().front());
+    const Json filled = c.value().filled();
     EXPECT_EQ(keys_of(flow["properties"]), keys_of(filled));
     expect_schema_matches(flow, filled, "", filled);
   }

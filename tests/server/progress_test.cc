@@ -20,6 +20,15 @@ TEST(ProgressTest, BarShowsPercentStepTimeAndEta) {
   EXPECT_EQ(line, "[=====>    ]  50.0%  step 100/200  t = 10 s  elapsed 2.0 s  ETA 2.0 s");
 }
 
+TEST(ProgressTest, TimeIsInTheCaseKindsUnit) {
+  EXPECT_EQ(progress_plain_line(Progress{100, 200, 10.0}, 2.0, "c/a_inf"),
+            "progress  50%  step 100/200  t = 10 c/a_inf  elapsed 2.0 s  ETA 2.0 s");
+  std::ostringstream out;
+  ProgressReporter reporter(out, false, "c/a_inf");
+  reporter.report(Progress{5, 5, 2.5});
+  EXPECT_NE(out.str().find("t = 2.5 c/a_inf"), std::string::npos) << out.str();
+}
+
 TEST(ProgressTest, PlainOutputIsOneLinePerTenthAndOneAtTheEnd) {
   std::ostringstream out;
   ProgressReporter reporter(out, false);
