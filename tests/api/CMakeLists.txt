@@ -9,3 +9,9 @@ add_test(NAME FlowOutputs.VtkFilesParseStrictly
   COMMAND sh -c "rm -rf flow_outputs && $<TARGET_FILE:aeroel> run --preset naca0012-transonic --set numerics.max_iterations=300 --out flow_outputs >/dev/null 2>&1; test -f flow_outputs/summary.json && test -f flow_outputs/surface.csv && python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_vts.py flow_outputs/flow.vts density velocity pressure mach cp && python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_vts.py flow_outputs/grid.vts && $<TARGET_FILE:aeroel> grid --preset naca0012-subsonic --out grid_only >/dev/null && python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_vts.py grid_only/grid.vts"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(FlowOutputs.VtkFilesParseStrictly PROPERTIES LABELS service)
+
+# scripts/plot_loops.py on a one-cycle pitching run (the SVG parsed as XML).
+add_test(NAME FlowOutputs.LoopPlotIsValidSvg
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_loops_test.py $<TARGET_FILE:aeroel>
+          ${PROJECT_SOURCE_DIR}/scripts/plot_loops.py)
+set_tests_properties(FlowOutputs.LoopPlotIsValidSvg PROPERTIES LABELS service)
