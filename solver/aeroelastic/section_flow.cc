@@ -48,6 +48,7 @@ SectionFlowResult simulate_section_flow(const grid::StructuredGrid& grid, double
   s.step = 0;
   s.t = 0.0;
   s.force_work = 0.0;
+  s.damping_work = 0.0;
   solver.set_frame(section_frame(settings, s.q, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()));
   flow::FlowState now = solver.freestream_state();
   result.initial = solver.solve(now);
@@ -60,7 +61,7 @@ SectionFlowResult simulate_section_flow(const grid::StructuredGrid& grid, double
   auto record = [&](const structure::SectionState& st, const flow::AeroCoefficients& load) {
     const SectionFlowSample sample{static_cast<int>(st.step), st.t, st.q[1] * kDeg, st.q[0],
                                    load.cl, load.cm, structure::section_energy(section, st),
-                                   st.force_work};
+                                   st.force_work, st.damping_work};
     result.samples.push_back(sample);
     if (on_sample) on_sample(sample);
   };

@@ -50,6 +50,7 @@ struct SectionFlowSample {
   double cl, cm;            // the load that acted over [t^(n-1), t^n] (fluid at t^(n-1/2))
   double energy;            // section_energy at t^n
   double work;              // work of the aerodynamic load since t = 0
+  double damping_work;      // energy the structural damping took since t = 0
 };
 
 // Dominant frequency and envelope growth of alpha(t) (section_response.h).

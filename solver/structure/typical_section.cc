@@ -1,5 +1,6 @@
 #include "solver/structure/typical_section.h"
 
+#include <cmath>
 #include <numbers>
 
 #include <Eigen/LU>
@@ -19,6 +20,14 @@ Eigen::Matrix2d TypicalSection::stiffness() const {
   return K;
 }
 
+Eigen::Matrix2d TypicalSection::damping() const {
+  const Eigen::Matrix2d M = mass(), K = stiffness();
+  Eigen::Matrix2d C = Eigen::Matrix2d::Zero();
+  C(0, 0) = 2.0 * zeta_h * std::sqrt(K(0, 0) * M(0, 0));
+  C(1, 1) = 2.0 * zeta_alpha * std::sqrt(K(1, 1) * M(1, 1));
+  return C;
+}
+
 Eigen::Vector2d TypicalSection::aero_force(double cl, double cm) const {
   const double f = 2.0 * mach * mach / (std::numbers::pi * mu);
   return Eigen::Vector2d(-f * cl, f * cm);
@@ -29,22 +38,25 @@ double section_energy(const TypicalSection& section, const SectionState& s) {
 }
 
 SectionTrapezoidal::SectionTrapezoidal(const TypicalSection& section)
-    : M_(section.mass()), K_(section.stiffness()) {}
+    : M_(section.mass()), C_(section.damping()), K_(section.stiffness()) {}
 
 void SectionTrapezoidal::initialize(SectionState& state, const Eigen::Vector2d& force) const {
-  state.q_ddot = M_.partialPivLu().solve(force - K_ * state.q);
+  state.q_ddot = M_.partialPivLu().solve(force - C_ * state.q_dot - K_ * state.q);
 }
 
 void SectionTrapezoidal::step(SectionState& s, double dt, const Eigen::Vector2d& force_now,
                               const Eigen::Vector2d& force_next) const {
-  // (4/dt^2 M + K) q_next = F_next + M (4/dt^2 q + 4/dt q' + q'').
+  // (4/dt^2 M + 2/dt C + K) q_next = F_next + M (4/dt^2 q + 4/dt q' + q'') + C (2/dt q + q').
   const double c = 4.0 / (dt * dt);
-  const Eigen::Matrix2d A = c * M_ + K_;
-  const Eigen::Vector2d rhs = force_next + M_ * (c * s.q + (4.0 / dt) * s.q_dot + s.q_ddot);
+  const Eigen::Matrix2d A = c * M_ + (2.0 / dt) * C_ + K_;
+  const Eigen::Vector2d rhs = force_next + M_ * (c * s.q + (4.0 / dt) * s.q_dot + s.q_ddot) +
+                              C_ * ((2.0 / dt) * s.q + s.q_dot);
   const Eigen::Vector2d q_next = A.partialPivLu().solve(rhs);
   const Eigen::Vector2d a_next = c * (q_next - s.q - dt * s.q_dot) - s.q_ddot;
+  const Eigen::Vector2d v_next = s.q_dot + 0.5 * dt * (s.q_ddot + a_next);
   s.force_work += 0.5 * (force_now + force_next).dot(q_next - s.q);
-  s.q_dot += 0.5 * dt * (s.q_ddot + a_next);
+  s.damping_work += 0.5 * (C_ * (s.q_dot + v_next)).dot(q_next - s.q);
+  s.q_dot = v_next;
   s.q_ddot = a_next;
   s.q = q_next;
   s.t += dt;

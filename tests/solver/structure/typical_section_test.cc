@@ -80,6 +80,33 @@ TEST(TypicalSection, ForcedResponseBalancesWork) {
   EXPECT_LT(worst, 1e-8);
 }
 
+TEST(TypicalSection, StructuralDampingDecaysAtItsRatio) {
+  // Uncoupled (x_alpha = 0) pitch with zeta_alpha = 0.02: the Prony-fitted growth rate is
+  // -zeta omega_alpha for the damped mode (exact for the continuous system; the trapezoidal
+  // rule at 200 steps per period is within 0.1%), and the energy lost equals the damping work.
+  TypicalSection s;
+  s.x_alpha = 0.0;
+  s.zeta_alpha = 0.02;
+  const double omega = 2.0 * s.mach / s.u_star, dt = 2.0 * std::numbers::pi / omega / 200.0;
+  SectionState init;
+  init.q[1] = 0.1;
+  const auto history = simulate_section(s, init, dt, 4000, [](double) { return Eigen::Vector2d::Zero(); });
+  std::vector<double> alpha;
+  for (const SectionState& x : history) alpha.push_back(x.q[1]);
+  const auto modes = signal::prony_modes(alpha, dt, 2);
+  ASSERT_EQ(modes.size(), 1u);
+  const double expected = -s.zeta_alpha * omega;
+  double worst_balance = 0.0;
+  const double e0 = section_energy(s, history.front());
+  for (const SectionState& x : history) {
+    worst_balance = std::max(worst_balance, std::abs(section_energy(s, x) - e0 + x.damping_work) / e0);
+  }
+  std::printf("zeta_alpha 0.02: sigma %.6e (expected %.6e, %.3f%%); energy balance %.1e\n",
+              modes[0].sigma, expected, 100 * std::abs(modes[0].sigma / expected - 1.0), worst_balance);
+  EXPECT_LT(std::abs(modes[0].sigma / expected - 1.0), 1e-3);
+  EXPECT_LT(worst_balance, 1e-10);
+}
+
 TEST(TypicalSection, AeroForceFollowsEquation22) {
   // F = (-2 M^2 C_l/(pi mu), 2 M^2 C_m/(pi mu)): plunge positive down, so lift pushes it up.
   const Eigen::Vector2d f = kSection.aero_force(1.0, 1.0);
