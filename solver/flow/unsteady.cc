@@ -172,6 +172,13 @@ UnsteadyResult simulate_motion(const grid::StructuredGrid& grid, double mach, do
     const double t0 = result.samples[first].t;
     result.cl = first_harmonic(cl, t0, result.period);
     result.cm = first_harmonic(cm, t0, result.period);
+    // Phases are relative to the motion: a negative amplitude is the motion sin(varpi t + pi).
+    const double amplitude = motion.type == Motion::Type::pitch ? motion.alpha_amplitude_rad : motion.h_amplitude;
+    if (amplitude < 0.0) {
+      for (Harmonic* h : {&result.cl, &result.cm}) {
+        h->phase_deg += h->phase_deg > 0.0 ? -180.0 : 180.0;
+      }
+    }
   }
   return result;
 }
