@@ -15,6 +15,8 @@ add_library(aeroel_api
   structure_case.cc
   flow_case.cc
   flow_results.cc
+  aeroelastic_case.cc
+  aeroelastic_results.cc
   structure_results.cc
   ${CMAKE_CURRENT_BINARY_DIR}/case_schema.cc
 )

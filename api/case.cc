@@ -23,6 +23,10 @@ const KindEntry kKinds[] = {
     {StructureCase::kind,
      [](const Json& d) { return parse_kind<StructureCase>(d, parse_structure_case); }},
     {FlowCase::kind, [](const Json& d) { return parse_kind<FlowCase>(d, parse_flow_case); }},
+    {AeroelasticCase::kind,
+     [](const Json& d) { return parse_kind<AeroelasticCase>(d, parse_aeroelastic_case); }},
+    {FlutterSearchCase::kind,
+     [](const Json& d) { return parse_kind<FlutterSearchCase>(d, parse_flutter_search_case); }},
 };
 
 std::string valid_kinds_rule() {

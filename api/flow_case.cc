@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "api/flow_keys.h"
 #include "api/json_reader.h"
 
 namespace aeroel::api {
@@ -22,7 +23,9 @@ bool segments_cross(const grid::Vec2& p1, const grid::Vec2& p2, const grid::Vec2
          d4 != 0;
 }
 
-void read_airfoil(ObjectReader& top, FlowCase& result) {
+}  // namespace
+
+void read_airfoil(ObjectReader& top, std::string& label, std::vector<grid::Vec2>& airfoil_points) {
   std::optional<ObjectReader> r = top.object("airfoil", Presence::Required);
   if (!r) return;
   const bool has_naca = !r->given("naca").is_null();
@@ -44,8 +47,8 @@ void read_airfoil(ObjectReader& top, FlowCase& result) {
       r->error("naca", "must be a NACA 4-digit designation such as \"0012\" (thickness > 0)");
       return;
     }
-    result.airfoil_label = "NACA " + *digits;
-    result.airfoil_points = grid::naca4(*digits).points();
+    label = "NACA " + *digits;
+    airfoil_points = grid::naca4(*digits).points();
     return;
   }
   // Coordinates: [x, y] pairs in Selig order.
@@ -67,9 +70,11 @@ void read_airfoil(ObjectReader& top, FlowCase& result) {
     r->error("coordinates", problem);
     return;
   }
-  result.airfoil_label = "coordinates (" + std::to_string(points.size()) + " points)";
-  result.airfoil_points = std::move(points);
+  label = "coordinates (" + std::to_string(points.size()) + " points)";
+  airfoil_points = std::move(points);
 }
+
+namespace {
 
 // Returns flow.alpha_deg when it is valid.
 std::optional<double> read_flow(ObjectReader& top, FlowCase& result) {
@@ -271,10 +276,11 @@ void check_work(const FlowCase& c, Errors& errors, const Json& filled) {
   errors.push_back({std::string("motion.") + key, motion.value(key, Json()), rule});
 }
 
-void read_grid(ObjectReader& top, FlowCase& result) {
+}  // namespace
+
+void read_grid(ObjectReader& top, grid::OGridSettings& g) {
   std::optional<ObjectReader> r = top.object("grid", Presence::Optional);
   if (!r) return;
-  grid::OGridSettings& g = result.grid;
   const auto around = r->integer("points_around", 16, g.nj);
   const auto normal = r->integer("points_normal", 6, g.nk);
   const auto far = r->number("far_field_chords", Range{1.5, true, 1000.0, true}, g.far_field_radius);
@@ -301,10 +307,9 @@ void read_grid(ObjectReader& top, FlowCase& result) {
   }
 }
 
-void read_numerics(ObjectReader& top, FlowCase& result) {
+void read_numerics(ObjectReader& top, flow::SteadySettings& s) {
   std::optional<ObjectReader> r = top.object("numerics", Presence::Optional);
   if (!r) return;
-  flow::SteadySettings& s = result.settings;
   if (const auto v = r->number("dt_ref", Range::positive(), s.dt_ref)) s.dt_ref = *v;
   if (const auto v = r->number("kappa2", Range::non_negative(), s.kappa2)) s.kappa2 = *v;
   if (const auto v = r->number("kappa4", Range::non_negative(), s.kappa4)) s.kappa4 = *v;
@@ -326,7 +331,6 @@ void read_numerics(ObjectReader& top, FlowCase& result) {
   r->finish();
 }
 
-}  // namespace
 
 bool FlowCase::harmonic() const {
   return motion && (motion->type == flow::Motion::Type::pitch ||
@@ -407,11 +411,11 @@ Result<FlowCase> parse_flow_case(const Json& document) {
       top.error("name", kCaseNameRule);
     }
   }
-  read_airfoil(top, result);
+  read_airfoil(top, result.airfoil_label, result.airfoil_points);
   const std::optional<double> alpha_deg = read_flow(top, result);
   const std::optional<MotionKeys> motion = read_motion(top, result, alpha_deg);
-  read_grid(top, result);
-  read_numerics(top, result);
+  read_grid(top, result.grid);
+  read_numerics(top, result.settings);
   // A pitching airfoil's C_m is about its pivot (method notes sec. 2).
   const bool pivots = motion && (motion->type == "pitch" || motion->type == "ramp");
   const grid::Vec2 pivot = pivots ? grid::Vec2(motion->pivot_x, 0.0) : grid::Vec2(0.25, 0.0);

@@ -94,6 +94,46 @@ const Preset kPresets[] = {
              "reduced_frequency": 0.0814, "pivot_x": 0.25, "cycles": 3,
              "snapshot_phases_deg": [0, 90, 180, 270]}
 })"},
+    // The paper's sec. VI.B (Fig. 18): the typical section of method notes sec. 5 (Lee,
+    // Price & Wong's a_h = -0.5, x_alpha = 0.25, r_alpha^2 = 0.25; M = 0.5 our choice), held
+    // at 5 deg until the flow is steady, then released; 10 uncoupled pitch periods.
+    {{"pitch-plunge-u4",
+      "Pitch/plunge typical section released from 5 deg (paper sec. VI.B): mu = 100, "
+      "omega_h/omega_alpha = 0.2, U* = 4, NACA 0012, M = 0.5, 10 periods; damped"},
+     R"({
+  "kind": "aeroelastic",
+  "name": "pitch-plunge-u4",
+  "airfoil": {"naca": "0012"},
+  "structure": {"type": "typical_section", "mu": 100, "x_alpha": 0.25, "r_alpha_sq": 0.25,
+                "omega_ratio": 0.2, "u_star": 4, "elastic_axis": 0.25, "alpha0_deg": 5},
+  "flow": {"mach": 0.5, "alpha_deg": 0},
+  "time": {"periods": 10}
+})"},
+    {{"pitch-plunge-u8",
+      "Pitch/plunge typical section released from 5 deg (paper sec. VI.B): mu = 100, "
+      "omega_h/omega_alpha = 0.2, U* = 8, NACA 0012, M = 0.5, 10 periods; grows"},
+     R"({
+  "kind": "aeroelastic",
+  "name": "pitch-plunge-u8",
+  "airfoil": {"naca": "0012"},
+  "structure": {"type": "typical_section", "mu": 100, "x_alpha": 0.25, "r_alpha_sq": 0.25,
+                "omega_ratio": 0.2, "u_star": 8, "elastic_axis": 0.25, "alpha0_deg": 5},
+  "flow": {"mach": 0.5, "alpha_deg": 0},
+  "time": {"periods": 10}
+})"},
+    {{"flutter-search-m05",
+      "Flutter search of the pitch-plunge section at M = 0.5 over U* in [4, 8] (bisection on "
+      "the sign of sigma, tolerance 0.05)"},
+     R"({
+  "kind": "flutter_search",
+  "name": "flutter-search-m05",
+  "airfoil": {"naca": "0012"},
+  "structure": {"type": "typical_section", "mu": 100, "x_alpha": 0.25, "r_alpha_sq": 0.25,
+                "omega_ratio": 0.2, "elastic_axis": 0.25, "alpha0_deg": 5},
+  "flow": {"mach": 0.5, "alpha_deg": 0},
+  "time": {"periods": 10},
+  "search": {"u_star_min": 4, "u_star_max": 8, "tolerance": 0.05, "max_runs": 12}
+})"},
 };
 
 }  // namespace

@@ -7,6 +7,7 @@ add_library(aeroel_cli
   run_case.cc
   run_structure.cc
   run_flow.cc
+  run_aeroelastic.cc
   runner.cc
 )
 target_link_libraries(aeroel_cli PUBLIC aeroel_api)

@@ -171,6 +171,14 @@ CaseSize size_of(const api::Case& c) {
                   static_cast<long>(body.grid.nj) * body.grid.nk,
                   "numerics.max_iterations", body.settings.max_iterations,
                   "grid.points_around"};
+        } else if constexpr (std::is_same_v<Body, api::AeroelasticCase>) {
+          return {body.steps(), static_cast<long>(body.grid.nj) * body.grid.nk, "time.periods",
+                  body.settings.periods, "grid.points_around"};
+        } else if constexpr (std::is_same_v<Body, api::FlutterSearchCase>) {
+          // At most max_runs runs of the base case's steps.
+          return {body.base.steps() * body.search.max_runs,
+                  static_cast<long>(body.base.grid.nj) * body.base.grid.nk, "search.max_runs",
+                  body.search.max_runs, "grid.points_around"};
         } else {
           static_assert(sizeof(Body) == 0, "size_of: a case kind has no limits");
         }

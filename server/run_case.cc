@@ -96,6 +96,26 @@ void print_headline(std::ostream& out, const std::filesystem::path& dir, const a
     }
     return;
   }
+  if (s["kind"] == "aeroelastic") {
+    out << "steps " << s["steps"].get<long>() << " (dt = " << format_g(s["dt"].get<double>())
+        << " c/a_inf), wall time " << format_g(s["wall_time_s"].get<double>(), "%.3g")
+        << " s: " << s["classification"].get<std::string>() << ", sigma "
+        << format_g(s["growth_rate"].get<double>(), "%.4g") << ", frequency "
+        << format_g(s["frequency"].get<double>(), "%.4g") << " rad per c/a_inf\n";
+    return;
+  }
+  if (s["kind"] == "flutter_search") {
+    out << s["runs"].size() << " runs, wall time "
+        << format_g(s["wall_time_s"].get<double>(), "%.3g") << " s: ";
+    if (s["found"].get<bool>()) {
+      out << "flutter at U* " << format_g(s["flutter_u_star"].get<double>(), "%.5g")
+          << ", frequency " << format_g(s["flutter_frequency"].get<double>(), "%.4g")
+          << " rad per c/a_inf\n";
+    } else {
+      out << "no flutter speed: " << s["reason"].get<std::string>() << "\n";
+    }
+    return;
+  }
   const api::Json& rel = s["energy"]["max_rel_error"];
   out << "steps " << s["steps"].get<long>() << ", wall time "
       << format_g(s["wall_time_s"].get<double>(), "%.3g") << " s, max relative energy error "

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <type_traits>
 
+#include "server/run_aeroelastic.h"
 #include "server/run_flow.h"
 #include "server/run_structure.h"
 
@@ -17,6 +18,10 @@ RunOutcome run(const api::Case& c, RunSink& sink) {
           return run_structure(body, sink);
         } else if constexpr (std::is_same_v<Body, api::FlowCase>) {
           return run_flow(body, sink);
+        } else if constexpr (std::is_same_v<Body, api::AeroelasticCase>) {
+          return run_aeroelastic(body, sink);
+        } else if constexpr (std::is_same_v<Body, api::FlutterSearchCase>) {
+          return run_flutter_search(body, sink);
         } else {
           static_assert(sizeof(Body) == 0, "run: a case kind has no runner");
         }

@@ -135,15 +135,17 @@ async function refreshHealth() {
 // Which columns to draw, from what the series has: a moving airfoil's history (alpha, the
 // lift and moment coefficients, the plunge) when present; the convergence of a steady flow case
 // (residual, on a log scale, and cl against the iteration); the energy balance of a
-// structure case else.
+// structure case else; a flutter search's runs (sigma and frequency against U*).
 function chooseColumns(columns) {
-  const x = ["t_s", "t", "iteration", "step"].find((c) => columns.includes(c));
+  const x = ["t_s", "t", "iteration", "step", "u_star"].find((c) => columns.includes(c));
   const has = (c) => columns.includes(c);
   let ys;
   if (has("alpha_deg") || has("alpha")) {
     ys = [has("alpha_deg") ? "alpha_deg" : "alpha", "cl", "cm", "h_over_c", "h"].filter(has);
   } else if (has("residual")) {
     ys = ["residual", "cl", "cm"].filter(has);
+  } else if (has("growth_rate")) {
+    ys = ["growth_rate", "frequency"];
   } else if (has("total_J")) {
     ys = ["total_J", "energy_error_J"].filter(has);
   } else {

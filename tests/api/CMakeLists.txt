@@ -2,6 +2,7 @@ aeroel_test(case_test unit case_test.cc LIBS aeroel_api)
 aeroel_test(structure_results_test unit structure_results_test.cc LIBS aeroel_api)
 aeroel_test(preset_energy_test verification preset_energy_test.cc LIBS aeroel_api)
 aeroel_test(flow_case_test unit flow_case_test.cc LIBS aeroel_api)
+aeroel_test(aeroelastic_case_test unit aeroelastic_case_test.cc LIBS aeroel_api)
 
 # The command line's flow outputs, read back by an independent XML parser (check_vts.py).
 # 300 iterations are enough for a flow field with shocks forming; the check is of the file.

@@ -95,7 +95,7 @@ TEST(CaseTest, EveryRuleIsReportedWithPathAndRule) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const std::vector<RuleCase> rules = {
       {"kind", 3, "kind", "must be a string"},
-      {"kind", "fluid", "kind", "unknown kind; valid kinds: structure, flow"},
+      {"kind", "fluid", "kind", "unknown kind; valid kinds: structure, flow, aeroelastic, flutter_search"},
       {"name", 7, "name", "must be a string"},
       {"name", "../etc", "name",
        "must be 1 to 64 of the characters A-Z a-z 0-9 . _ - and not start with ."},
@@ -393,12 +393,14 @@ TEST(PresetTest, EveryPresetValidates) {
   }
   EXPECT_EQ(names, (std::set<std::string>{"cantilever-gravity", "free-chain", "flying-beam",
                                           "naca0012-subsonic", "naca0012-transonic",
-                                          "agard-ct3", "agard-ct5"}));
+                                          "agard-ct3", "agard-ct5", "pitch-plunge-u4",
+                                          "pitch-plunge-u8", "flutter-search-m05"}));
   const Result<Json> unknown = preset("pendulum");
   ASSERT_FALSE(unknown.ok());
   EXPECT_EQ(unknown.errors()[0].rule,
             "unknown preset; valid presets: cantilever-gravity, free-chain, flying-beam, "
-            "naca0012-subsonic, naca0012-transonic, agard-ct3, agard-ct5");
+            "naca0012-subsonic, naca0012-transonic, agard-ct3, agard-ct5, pitch-plunge-u4, "
+            "pitch-plunge-u8, flutter-search-m05");
 }
 
 // The paper's Table 1 as the issue states it (Landon, AGARD-R-702, cases 3 and 5).
@@ -615,6 +617,36 @@ TEST(SchemaTest, FlowPropertiesAreThoseTheParserAccepts) {
     const Json filled = c.value().filled();
     EXPECT_EQ(keys_of(flow["properties"]), keys_of(filled));
     expect_schema_matches(flow, filled, "", filled);
+  }
+}
+
+TEST(SchemaTest, AeroelasticPropertiesAreThoseTheParserAccepts) {
+  for (const char* name : {"pitch-plunge-u4", "flutter-search-m05"}) {
+    SCOPED_TRACE(name);
+    const Json document = preset(name).value();
+    const std::string kind = document["kind"];
+    const Json& schema = schema_json()["$defs"][kind + "_case"];
+    const Result<Case> c = parse_case(document);
+    ASSERT_TRUE(c.ok()) << to_string(c.errors().front());
+    const Json filled = c.value().filled();
+    EXPECT_EQ(keys_of(schema["properties"]), keys_of(filled));
+    expect_schema_matches(schema, filled, "", filled);
+  }
+}
+
+TEST(SchemaTest, AeroelasticDefaultsAreTheParsersDefaults) {
+  for (const char* text :
+       {R"({"kind": "aeroelastic", "airfoil": {"naca": "0012"},
+            "structure": {"type": "typical_section", "u_star": 4}})",
+        R"({"kind": "flutter_search", "airfoil": {"naca": "0012"},
+            "structure": {"type": "typical_section"}})"}) {
+    const Json document = Json::parse(text);
+    SCOPED_TRACE(document.dump());
+    const std::string kind = document["kind"];
+    const Result<Case> c = parse_case(document);
+    ASSERT_TRUE(c.ok()) << to_string(c.errors().front());
+    expect_schema_defaults(schema_json()["$defs"][kind + "_case"], c.value().filled(), document,
+                           "");
   }
 }
 

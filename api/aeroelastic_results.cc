@@ -1,0 +1,105 @@
+#include "api/aeroelastic_results.h"
+
+#include <cstdio>
+
+#include "solver/aeroelastic/theodorsen.h"
+
+namespace aeroel::api {
+
+std::string response_series_header() { return "t,alpha_deg,h_over_c,cl,cm,energy,work\n"; }
+
+std::string response_series_row(const aeroelastic::SectionFlowSample& s) {
+  char buffer[256];
+  std::snprintf(buffer, sizeof buffer, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", s.t,
+                s.alpha_deg, s.h_over_c, s.cl, s.cm, s.energy, s.work);
+  return buffer;
+}
+
+Json theodorsen_reference(const AeroelasticCase& c) {
+  aeroelastic::TheodorsenSection t;
+  t.mu = c.section.mu;
+  t.x_alpha = c.section.x_alpha;
+  t.r_alpha_sq = c.section.r_alpha_sq;
+  t.omega_ratio = c.section.omega_ratio;
+  t.a_h = 2.0 * c.settings.elastic_axis_x - 1.0;
+  const aeroelastic::FlutterPoint p = aeroelastic::theodorsen_flutter(t);
+  if (!p.found) return Json{{"found", false}, {"u_star", nullptr}, {"frequency_ratio", nullptr}};
+  return Json{{"found", true}, {"u_star", p.u_star}, {"frequency_ratio", p.frequency_ratio},
+              {"reduced_frequency", p.reduced_frequency}};
+}
+
+namespace {
+
+Json response_json(const aeroelastic::ResponseAnalysis& r) {
+  return Json{{"frequency", r.frequency},
+              {"growth_rate", r.growth_rate},
+              {"classification", r.classification},
+              {"lco_amplitude_deg",
+               r.classification == "limit_cycle" ? Json(r.lco_amplitude_deg) : Json(nullptr)},
+              {"hit_alpha_limit", r.hit_alpha_limit},
+              {"window", {r.window_start, r.window_end}},
+              {"peaks", r.peaks}};
+}
+
+}  // namespace
+
+Json response_summary(const AeroelasticCase& c, const aeroelastic::SectionFlowResult& result,
+                      double wall_time_s) {
+  Json s = response_json(result.response);
+  s["kind"] = std::string(AeroelasticCase::kind);
+  s["name"] = c.name;
+  s["status"] = "succeeded";
+  s["time_unit"] = std::string(AeroelasticCase::time_unit);
+  s["steps"] = result.samples.empty() ? 0 : result.samples.back().step;
+  s["dt"] = result.dt;
+  s["u_star"] = c.section.u_star;
+  s["damping_work"] = result.samples.empty() ? 0.0 : result.samples.back().damping_work;
+  s["mach"] = c.section.mach;
+  s["wall_time_s"] = wall_time_s;
+  s["steady_start"] = {{"iterations", result.initial.iterations},
+                       {"residual_drop_orders", result.initial.residual_drop_orders},
+                       {"converged", result.initial.converged}};
+  s["theodorsen"] = theodorsen_reference(c);
+  return s;
+}
+
+std::string flutter_runs_header() {
+  return "mach,u_star,growth_rate,frequency,classification,hit_alpha_limit,steps\n";
+}
+
+std::string flutter_runs_row(double mach, const aeroelastic::FlutterRun& run) {
+  char buffer[256];
+  std::snprintf(buffer, sizeof buffer, "%.10g,%.10g,%.10g,%.10g,%s,%d,%d\n", mach, run.u_star,
+                run.response.growth_rate, run.response.frequency,
+                run.response.classification.c_str(), run.response.hit_alpha_limit ? 1 : 0,
+                run.steps);
+  return buffer;
+}
+
+Json flutter_run_json(const aeroelastic::FlutterRun& run) {
+  Json j = response_json(run.response);
+  j["u_star"] = run.u_star;
+  j["steps"] = run.steps;
+  return j;
+}
+
+Json flutter_summary(const FlutterSearchCase& c, const aeroelastic::FlutterSearchResult& result,
+                     double wall_time_s) {
+  Json runs = Json::array();
+  for (const aeroelastic::FlutterRun& r : result.runs) runs.push_back(flutter_run_json(r));
+  return Json{{"kind", std::string(FlutterSearchCase::kind)},
+              {"name", c.name},
+              {"status", "succeeded"},
+              {"time_unit", std::string(FlutterSearchCase::time_unit)},
+              {"mach", c.base.section.mach},
+              {"found", result.found},
+              {"reason", result.found ? Json(nullptr) : Json(result.reason)},
+              {"flutter_u_star", result.found ? Json(result.flutter_u_star) : Json(nullptr)},
+              {"flutter_frequency", result.found ? Json(result.flutter_frequency) : Json(nullptr)},
+              {"bracket", {result.bracket_low, result.bracket_high}},
+              {"runs", runs},
+              {"wall_time_s", wall_time_s},
+              {"theodorsen", theodorsen_reference(c.base)}};
+}
+
+}  // namespace aeroel::api

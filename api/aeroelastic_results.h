@@ -1,0 +1,33 @@
+// Outputs of the aeroelastic kinds as text: the response series (series.csv), the flutter
+// search's runs (runs.csv, read by scripts/plot_flutter.py) and their summary.json.
+#pragma once
+
+#include <string>
+
+#include "api/aeroelastic_case.h"
+#include "api/errors.h"
+
+namespace aeroel::api {
+
+// "t,alpha_deg,h_over_c,cl,cm,energy,work": t in c/a_inf, h positive down, C_m about the
+// elastic axis, energy and work in the units of eq. (22) (section_flow.h).
+std::string response_series_header();
+std::string response_series_row(const aeroelastic::SectionFlowSample& s);
+
+// The linear (Theodorsen, incompressible) flutter point of the case's section, for reference.
+Json theodorsen_reference(const AeroelasticCase& c);
+
+// summary.json of a finished aeroelastic run.
+Json response_summary(const AeroelasticCase& c, const aeroelastic::SectionFlowResult& result,
+                      double wall_time_s);
+
+// "mach,u_star,growth_rate,frequency,classification,hit_alpha_limit,steps", one row per run.
+std::string flutter_runs_header();
+std::string flutter_runs_row(double mach, const aeroelastic::FlutterRun& run);
+Json flutter_run_json(const aeroelastic::FlutterRun& run);
+
+// summary.json of a finished flutter search.
+Json flutter_summary(const FlutterSearchCase& c, const aeroelastic::FlutterSearchResult& result,
+                     double wall_time_s);
+
+}  // namespace aeroel::api

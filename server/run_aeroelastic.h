@@ -1,0 +1,20 @@
+#pragma once
+
+#include "api/aeroelastic_case.h"
+#include "server/runner.h"
+
+namespace aeroel::server {
+
+// An aeroelastic case (aeroelastic::simulate_section_flow): one series row per structural
+// step (t in c/a_inf, alpha, h, C_l, C_m, energy, work), streamed; progress in structural
+// steps; summary.json with the response analysis, the steady start and the Theodorsen
+// flutter U* of the section.
+RunOutcome run_aeroelastic(const api::AeroelasticCase& c, RunSink& sink);
+
+// A flutter search (aeroelastic::flutter_search): the series is the table of runs (one row
+// per finished run, the columns of runs.csv), also written whole as runs.csv; progress counts
+// the steps of every run made so far against max_runs x the steps of one run (an upper
+// bound: the search usually stops earlier), the time being that within the current run.
+RunOutcome run_flutter_search(const api::FlutterSearchCase& c, RunSink& sink);
+
+}  // namespace aeroel::server
