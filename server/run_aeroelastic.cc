@@ -70,6 +70,7 @@ RunOutcome run_flutter_search(const api::FlutterSearchCase& c, RunSink& sink) {
   const long steps_per_run = c.base.steps();
   const long total = steps_per_run * c.search.max_runs;
   long done = 0;  // steps of the finished runs
+  int runs_done = 0;
   std::string runs_csv = api::flutter_runs_header();
   RunOutcome outcome;
   aeroelastic::FlutterSearchResult result;
@@ -83,13 +84,16 @@ RunOutcome run_flutter_search(const api::FlutterSearchCase& c, RunSink& sink) {
         },
         [&](const aeroelastic::FlutterRun& run) {
           done += run.steps;
+          ++runs_done;
           const std::string row = api::flutter_runs_row(c.base.section.mach, run);
           runs_csv += row;
           sink.sample(done, run.u_star, row);
         });
   } catch (const SolverError& e) {
     outcome.status = RunStatus::Failed;
-    outcome.error = describe(e, api::FlutterSearchCase::time_unit);
+    // The step and time are the failing run's: say which run it was.
+    outcome.error = describe(e, api::FlutterSearchCase::time_unit) + " (in run " +
+                    std::to_string(runs_done + 1) + " of the search)";
     outcome.summary =
         stopped(api::FlutterSearchCase::kind, c.name, "failed", outcome.steps, clock.seconds());
     outcome.summary["error"] = outcome.error;

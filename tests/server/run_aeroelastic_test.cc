@@ -130,5 +130,21 @@ TEST(RunAeroelasticTest, FlutterSearchWritesRunsAndSummary) {
   }
 }
 
+TEST(RunAeroelasticTest, AFailedSearchRunNamesTheRunAndKeepsRunsCsv) {
+  api::Json d = api::Json::parse(kSmall);
+  d["kind"] = "flutter_search";
+  d["structure"].erase("u_star");
+  d["grid"] = {{"points_around", 48}, {"points_normal", 17}};  // the steady start diverges
+  RecordingSink sink;
+  const RunOutcome outcome = run(parsed(d), sink);
+  ASSERT_EQ(outcome.status, RunStatus::Failed);
+  EXPECT_NE(outcome.error.find("(in run 1 of the search)"), std::string::npos) << outcome.error;
+  EXPECT_EQ(outcome.summary["status"], "failed");
+  EXPECT_EQ(outcome.summary["error"], outcome.error);
+  ASSERT_TRUE(sink.files.count("runs.csv"));
+  EXPECT_EQ(sink.files["runs.csv"],
+            "mach,u_star,growth_rate,frequency,classification,hit_alpha_limit,steps\n");
+}
+
 }  // namespace
 }  // namespace aeroel::server
