@@ -1,19 +1,22 @@
-// Steady Euler solver on an O-grid, ARC2D style (paper sec. II.B in a fixed frame; Pulliam,
-// AIAA J. 24(12) 1986; Pulliam & Chaussee, J. Comput. Phys. 39, 1981):
-// - residual R = -(delta_xi E^ + delta_eta F^) + D, second-order central differences of the
-//   fluxes of eq. (7) and Pulliam's nonlinear 2nd/4th-difference dissipation D (notes
-//   sec. 4) applied to Q, so a uniform flow stays uniform on any grid;
+// Euler solver on an O-grid, ARC2D style (paper sec. II.B; Pulliam, AIAA J. 24(12) 1986;
+// Pulliam & Chaussee, J. Comput. Phys. 39, 1981), relative to the frame the grid rides on
+// (docs/moving-frames.md; a frame at rest is the fixed-frame solver):
+// - residual R = -(delta_xi E^ + delta_eta F^) + D + S^, second-order central differences of
+//   the fluxes of eq. (7) with the pressure of eq. (8), Pulliam's nonlinear 2nd/4th-difference
+//   dissipation D (notes sec. 4) applied to Q, so a uniform flow stays uniform on any grid,
+//   and the frame source S^ of eq. (10) when the frame moves;
 // - the diagonal approximate factorization of eq. (16):
 //     T_xi (I + h delta_xi Lambda_xi - h D_xi) T_xi^-1 T_eta (I + h delta_eta Lambda_eta
-//     - h D_eta) T_eta^-1 dQ^ = h R,
+//     - h D_eta) T_eta^-1 (I - h D^) dQ^ = h R,
 //   scalar pentadiagonal solves (periodic in xi across the wake of the O-grid);
-// - local time step h = dt_ref / (1 + sqrt(J)), Euler implicit (theta = 1, phi = 0 in
-//   eq. 11), which is all a steady run needs;
-// - explicit boundary conditions after each step: inviscid wall and characteristic far
-//   field with the point-vortex correction (boundary.h).
+// - steady runs (solve): local time step h = dt_ref / (1 + sqrt(J)), Euler implicit;
+//   time-accurate runs (step): eq. (11) by sub-iterations in pseudo-time;
+// - explicit boundary conditions after each update: inviscid wall and characteristic far
+//   field with the point-vortex correction.
 //
-// State: FlowState, conserved (rho, rho_u, rho_v, e) per grid point, not scaled by J^-1.
-// The grid and its metrics are fixed parameters; the solver owns only scratch arrays.
+// State: FlowState, conserved (rho, rho_u, rho_v, e) per grid point relative to the frame,
+// not scaled by J^-1. The grid and its metrics are fixed parameters; the solver owns only
+// scratch arrays and the frame.
 #pragma once
 
 #include <functional>
@@ -95,7 +98,8 @@ class EulerSolver {
 
   struct StepResult {
     int subiterations = 0;
-    // L2 norm of the density correction of eq. (13) at the first and last sub-iteration.
+    // L2 norm of the density part of the unsteady residual R* at the first and last
+    // sub-iteration.
     double first_correction = 0.0, last_correction = 0.0;
   };
   // One physical step of eq. (11) from `now` (t^n, frame of t^n) and `before` (t^(n-1), or
@@ -134,13 +138,13 @@ class EulerSolver {
   SteadySettings settings_;
   int nj_, nk_;
   // Fixed per point: J, |grad xi| / J, |grad eta| / J, steady local time step; h_ is the
-  // step the implicit operator uses (local, or dt/(1 + phi) in time-accurate runs).
+  // step the implicit operator uses (local, or the dual-time step of step()).
   std::vector<double> jac_, norm_xi_, norm_eta_, h_local_, h_;
   // Per point, set with the frame: r^ from the frame origin, V_t (eq. 3) and |V_t|^2.
   std::vector<double> rx_, ry_, vtx_, vty_, vt2_;
   FrameMotion frame_;
   bool moving_ = false;         // the frame has a velocity, acceleration or rotation
-  bool time_accurate_ = false;  // set by step(): wall density from entropy, not enthalpy
+  bool time_accurate_ = false;  // set by step() and reframe(): wall density from entropy
   // Per point, each iteration: primitive variables and sound speed; contravariant
   // velocities U/J, V/J; second-difference coefficients eps2 in xi and eta.
   std::vector<double> rho_, u_, v_, p_, a_, uc_, vc_, eps_xi_, eps_eta_;
