@@ -7,6 +7,7 @@ add_library(aeroel_solver
   structure/static_solver.cc
   structure/modal.cc
   structure/typical_section.cc
+  structure/flexible_airfoil.cc
   signal/prony.cc
   grid/airfoil.cc
   grid/grid.cc

@@ -16,3 +16,4 @@ target_compile_definitions(unsteady_test PRIVATE AEROEL_SHARED_DATA="${PROJECT_S
 aeroel_test(section_flow_test validation aeroelastic/section_flow_test.cc LIBS aeroel_solver)
 aeroel_test(theodorsen_test unit aeroelastic/theodorsen_test.cc LIBS aeroel_solver)
 aeroel_test(flutter_search_test validation aeroelastic/flutter_search_test.cc LIBS aeroel_solver)
+aeroel_test(flexible_airfoil_test verification structure/flexible_airfoil_test.cc LIBS aeroel_solver)
