@@ -64,22 +64,29 @@ Json response_summary(const AeroelasticCase& c, const aeroelastic::SectionFlowRe
 }
 
 std::string flutter_runs_header() {
-  return "mach,u_star,growth_rate,frequency,classification,hit_alpha_limit,steps\n";
+  return "mach,u_star,growth_rate,frequency,classification,hit_alpha_limit,steps,flow_failure\n";
 }
 
 std::string flutter_runs_row(double mach, const aeroelastic::FlutterRun& run) {
   char buffer[256];
-  std::snprintf(buffer, sizeof buffer, "%.10g,%.10g,%.10g,%.10g,%s,%d,%d\n", mach, run.u_star,
+  std::snprintf(buffer, sizeof buffer, "%.10g,%.10g,%.10g,%.10g,%s,%d,%d,", mach, run.u_star,
                 run.response.growth_rate, run.response.frequency,
                 run.response.classification.c_str(), run.response.hit_alpha_limit ? 1 : 0,
                 run.steps);
-  return buffer;
+  std::string row = buffer;
+  if (!run.flow_failure.empty()) {  // quoted: the message holds commas
+    row += '"';
+    for (const char ch : run.flow_failure) row += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+    row += '"';
+  }
+  return row + "\n";
 }
 
 Json flutter_run_json(const aeroelastic::FlutterRun& run) {
   Json j = response_json(run.response);
   j["u_star"] = run.u_star;
   j["steps"] = run.steps;
+  if (!run.flow_failure.empty()) j["flow_failure"] = run.flow_failure;
   return j;
 }
 

@@ -21,7 +21,8 @@ Json theodorsen_reference(const AeroelasticCase& c);
 Json response_summary(const AeroelasticCase& c, const aeroelastic::SectionFlowResult& result,
                       double wall_time_s);
 
-// "mach,u_star,growth_rate,frequency,classification,hit_alpha_limit,steps", one row per run.
+// "mach,u_star,growth_rate,frequency,classification,hit_alpha_limit,steps,flow_failure", one
+// row per run (flow_failure: the quoted solver message of a run counted unstable on failing).
 std::string flutter_runs_header();
 std::string flutter_runs_row(double mach, const aeroelastic::FlutterRun& run);
 Json flutter_run_json(const aeroelastic::FlutterRun& run);

@@ -194,21 +194,19 @@ std::string flow_vts(const grid::StructuredGrid& g, const flow::FlowState& state
     return flow::transformation_velocity(frame, g.x[i] - frame.origin_hat_x,
                                          g.y[i] - frame.origin_hat_y);
   };
-  // Eq. (8): e^ = p/(gamma-1) + rho |V^|^2/2 - rho |V_t|^2/2.
+  // The state holds the absolute velocity in the frame's basis (euler_solver.h); the
+  // relative velocity is V^ = V - V_t (eq. 2). Both are written in inertial axes.
   auto p_at = [&](int i) {
     const double* q = &state.q[4 * i];
-    const auto vt = vt_at(i);
-    return (gamma - 1.0) * (q[3] - 0.5 * (q[1] * q[1] + q[2] * q[2]) / q[0] +
-                            0.5 * q[0] * (vt[0] * vt[0] + vt[1] * vt[1]));
+    return (gamma - 1.0) * (q[3] - 0.5 * (q[1] * q[1] + q[2] * q[2]) / q[0]);
   };
-  // V = V^ + V_t (eq. 2), in the frame's basis, then inertial axes.
   const auto velocity = [&](int i, bool absolute) {
     const double* q = &state.q[4 * i];
     double u = q[1] / q[0], v = q[2] / q[0];
-    if (absolute) {
+    if (!absolute) {
       const auto vt = vt_at(i);
-      u += vt[0];
-      v += vt[1];
+      u -= vt[0];
+      v -= vt[1];
     }
     return frame.to_inertial(u, v);
   };
@@ -221,10 +219,10 @@ std::string flow_vts(const grid::StructuredGrid& g, const flow::FlowState& state
     return c < 2 ? velocity(i, false)[static_cast<std::size_t>(c)] : 0.0;
   });
   out += vts_array(g, "pressure", 1, [&](int i, int) { return p_at(i); });
+  // Mach number of the flow relative to the airfoil (its supersonic pockets and shocks).
   out += vts_array(g, "mach", 1, [&](int i, int) {
-    const double* q = &state.q[4 * i];
-    const double speed = std::hypot(q[1], q[2]) / q[0];
-    return speed / std::sqrt(gamma * p_at(i) / q[0]);
+    const auto w = velocity(i, false);
+    return std::hypot(w[0], w[1]) / std::sqrt(gamma * p_at(i) / state.q[4 * i]);
   });
   out += vts_array(g, "cp", 1, [&](int i, int) { return (p_at(i) - 1.0 / gamma) / q_inf; });
   return out + "</PointData>\n" + vts_footer(g, &frame);

@@ -16,6 +16,7 @@ add_library(aeroel_solver
   flow/euler_solver.cc
   flow/unsteady.cc
   aeroelastic/section_flow.cc
+  aeroelastic/skin_frames.cc
   aeroelastic/theodorsen.cc
   aeroelastic/flutter_search.cc
 )

@@ -1,6 +1,9 @@
 #include "solver/aeroelastic/flutter_search.h"
 
 #include <cmath>
+#include <numbers>
+
+#include "solver/run_control.h"
 
 namespace aeroel::aeroelastic {
 
@@ -22,9 +25,30 @@ FlutterSearchResult flutter_search(const grid::StructuredGrid& grid, double gamm
   auto run = [&](double u_star) {
     structure::TypicalSection s = section;
     s.u_star = u_star;
-    const SectionFlowResult r =
-        simulate_section_flow(grid, gamma, s, initial, numerics, settings, run_progress);
-    const FlutterRun fr{u_star, r.response, static_cast<int>(r.samples.size()) - 1};
+    double alpha_max = 0.0, t_max = 0.0;
+    int last_step = 0;
+    auto track = [&](const SectionFlowSample& x) {
+      if (std::abs(x.alpha_deg) > alpha_max) {
+        alpha_max = std::abs(x.alpha_deg);
+        t_max = x.t;
+      }
+      last_step = x.step;
+    };
+    FlutterRun fr;
+    try {
+      const SectionFlowResult r =
+          simulate_section_flow(grid, gamma, s, initial, numerics, settings, run_progress, track);
+      fr = FlutterRun{u_star, r.response, static_cast<int>(r.samples.size()) - 1, {}};
+    } catch (const SolverError& e) {
+      const double alpha0 = std::abs(initial.q[1]) * 180.0 / std::numbers::pi;
+      if (!(alpha0 > 0.0 && alpha_max > 1.5 * alpha0 && t_max > 0.0)) throw;
+      fr.u_star = u_star;
+      fr.response.classification = "divergent";
+      fr.response.growth_rate = std::log(alpha_max / alpha0) / t_max;
+      fr.response.window_end = t_max;
+      fr.steps = last_step;
+      fr.flow_failure = e.what();
+    }
     result.runs.push_back(fr);
     if (on_run) on_run(fr);
     return fr;

@@ -8,9 +8,17 @@
 // interpolated linearly in sigma between the final bracket's ends when both have an
 // envelope fit (else the bracket's midpoint), and the flutter frequency likewise from their
 // measured frequencies.
+//
+// A run whose flow solver fails (SolverError) after |alpha| has grown past 1.5 times its
+// release amplitude counts as unstable, divergent, with the mean growth rate
+// ln(max |alpha| / |alpha_0|) / t of that maximum and the solver's message in flow_failure:
+// a stable section released from rest never swings wider than it started by that much (the
+// M = 0.5 search meets this at U* = 5.875, where alpha grows from 5 to 13.4 deg before the
+// Euler solution fails at the trailing edge). A failure without that growth ends the search.
 #pragma once
 
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "solver/aeroelastic/section_flow.h"
@@ -27,6 +35,7 @@ struct FlutterRun {
   double u_star = 0.0;
   ResponseAnalysis response;
   int steps = 0;
+  std::string flow_failure;  // the solver's message, when the run counted unstable on failing
 };
 
 struct FlutterSearchResult {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <stdexcept>
 
 #include "solver/flow/eigensystem.h"
 #include "solver/flow/moving_frame.h"
@@ -22,6 +23,7 @@ double sensor(double pm, double p0, double pp) {
 EulerSolver::EulerSolver(const grid::StructuredGrid& grid, const FlowConditions& flow,
                          const SteadySettings& settings)
     : grid_(grid),
+      shape_(grid),
       metrics_(grid::compute_metrics(grid)),
       flow_(flow),
       settings_(settings),
@@ -30,7 +32,7 @@ EulerSolver::EulerSolver(const grid::StructuredGrid& grid, const FlowConditions&
       periodic_(grid.nj) {
   const int n = grid.size(), line = std::max(nj_, nk_);
   for (auto* v : {&jac_, &norm_xi_, &norm_eta_, &h_, &rho_, &u_, &v_, &p_, &a_, &uc_, &vc_,
-                  &eps_xi_, &eps_eta_, &rx_, &ry_, &vtx_, &vty_, &vt2_}) {
+                  &eps_xi_, &eps_eta_, &rx_, &ry_, &vtx_, &vty_, &vt2_, &psi_, &ut_, &vt_, &vtx_last_, &vty_last_, &carry_weight_, &xdot_, &ydot_, &vol_, &vol_now_, &vol_before_}) {
     v->resize(n);
   }
   rhs_.resize(4 * n);
@@ -39,49 +41,137 @@ EulerSolver::EulerSolver(const grid::StructuredGrid& grid, const FlowConditions&
   }
   radius_.resize(line);
   sens_line_.resize(line);
-  const grid::Metrics& m = metrics_;
   h_local_.resize(n);
   for (int i = 0; i < n; ++i) {
+    const int j = i % nj_;
+    carry_weight_[i] = std::hypot(grid.x[j] - 0.5, grid.y[j]) /
+                       std::hypot(grid.x[i] - 0.5, grid.y[i]);
+  }
+  update_geometry();
+  vol_ = vol_now_ = vol_before_ = metrics_.jac_inv;
+  set_frame(FrameMotion{});
+}
+
+void EulerSolver::update_geometry() {
+  metrics_ = grid::compute_metrics(shape_);
+  const grid::Metrics& m = metrics_;
+  for (int i = 0; i < grid_.size(); ++i) {
     jac_[i] = 1.0 / m.jac_inv[i];
     norm_xi_[i] = std::sqrt(m.xi_x[i] * m.xi_x[i] + m.xi_y[i] * m.xi_y[i]);
     norm_eta_[i] = std::sqrt(m.eta_x[i] * m.eta_x[i] + m.eta_y[i] * m.eta_y[i]);
     h_local_[i] = settings_.dt_ref / (1.0 + std::sqrt(jac_[i]));
   }
-  set_frame(FrameMotion{});
+}
+
+void EulerSolver::set_deformation(const std::vector<double>& dx, const std::vector<double>& dy,
+                                  const std::vector<double>& dx_dot,
+                                  const std::vector<double>& dy_dot) {
+  if (static_cast<int>(dx.size()) != nj_ || dy.size() != dx.size() ||
+      dx_dot.size() != dx.size() || dy_dot.size() != dx.size()) {
+    throw std::invalid_argument("EulerSolver::set_deformation: one offset per wall point j expected");
+  }
+  deforming_ = false;
+  for (int i = 0; i < grid_.size(); ++i) {
+    const int j = i % nj_;
+    const double w = carry_weight_[i];  // r_j1 / r_jk of eq. (50)
+    shape_.x[i] = grid_.x[i] + w * dx[j];
+    shape_.y[i] = grid_.y[i] + w * dy[j];
+    xdot_[i] = w * dx_dot[j];
+    ydot_[i] = w * dy_dot[j];
+    deforming_ = deforming_ || dx_dot[j] != 0.0 || dy_dot[j] != 0.0;
+  }
+  update_geometry();
+  update_transformation();
 }
 
 void EulerSolver::set_frame(const FrameMotion& f) {
-  frame_ = f;
-  moving_ = f.vx != 0.0 || f.vy != 0.0 || f.ax != 0.0 || f.ay != 0.0 || f.omega != 0.0 ||
-            f.omega_dot != 0.0;
-  for (int i = 0; i < grid_.size(); ++i) {
-    rx_[i] = grid_.x[i] - f.origin_hat_x;
-    ry_[i] = grid_.y[i] - f.origin_hat_y;
-    const auto vt = transformation_velocity(f, rx_[i], ry_[i]);
-    vtx_[i] = vt[0];
-    vty_[i] = vt[1];
-    vt2_[i] = vt[0] * vt[0] + vt[1] * vt[1];
+  set_frames(std::vector<FrameMotion>(nj_, f));
+}
+
+void EulerSolver::set_frames(const std::vector<FrameMotion>& frames) {
+  if (static_cast<int>(frames.size()) != nj_) {
+    throw std::invalid_argument("EulerSolver::set_frames: one frame per grid line j expected");
+  }
+  frames_ = frames;
+  update_transformation();
+}
+
+void EulerSolver::update_transformation() {
+  moving_ = deforming_;
+  for (const FrameMotion& f : frames_) {
+    moving_ = moving_ || f.vx != 0.0 || f.vy != 0.0 || f.ax != 0.0 || f.ay != 0.0 ||
+              f.omega != 0.0 || f.omega_dot != 0.0;
+  }
+  const int nj = nj_, nk = nk_;
+  const grid::Metrics& m = metrics_;
+  for (int j = 0; j < nj; ++j) {
+    const FrameMotion& f = frames_[j];
+    // V_t = W + omega x r in grid coordinates r, W = V_j - omega x r_o (r_o = origin_hat):
+    // psi = W_x y - W_y x - omega |r|^2 / 2 has psi_y = V_t,x and -psi_x = V_t,y, and does
+    // not depend on where a frame puts its origin, so lines moving alike get one psi.
+    const double wx = f.vx + f.omega * f.origin_hat_y, wy = f.vy - f.omega * f.origin_hat_x;
+    for (int k = 0; k < nk; ++k) {
+      const int i = j + nj * k;
+      const double x = shape_.x[i], y = shape_.y[i];
+      rx_[i] = x - f.origin_hat_x;
+      ry_[i] = y - f.origin_hat_y;
+      const auto vt = transformation_velocity(f, rx_[i], ry_[i]);
+      // The grid point's velocity: the frame's (eq. 3) plus its elastic motion in the frame.
+      vtx_[i] = vt[0] + xdot_[i];
+      vty_[i] = vt[1] + ydot_[i];
+      vt2_[i] = vtx_[i] * vtx_[i] + vty_[i] * vty_[i];
+      psi_[i] = wx * y - wy * x - 0.5 * f.omega * (x * x + y * y);
+    }
+  }
+  // J^-1 U_t = psi_eta and J^-1 V_t = -psi_xi with the metrics' differences (grid.cc): the
+  // discrete divergence delta_xi(psi_eta) - delta_eta(psi_xi) of the transformation fluxes is
+  // zero identically, so a fluid at rest has no flux whatever each line's frame does.
+  for (int k = 0; k < nk; ++k) {
+    for (int j = 0; j < nj; ++j) {
+      const int i = j + nj * k;
+      const int jp = (j + 1) % nj + nj * k, jm = (j + nj - 1) % nj + nj * k;
+      double psi_eta;
+      if (k == 0) {
+        psi_eta = 0.5 * (-3.0 * psi_[i] + 4.0 * psi_[i + nj] - psi_[i + 2 * nj]);
+      } else if (k == nk - 1) {
+        psi_eta = 0.5 * (3.0 * psi_[i] - 4.0 * psi_[i - nj] + psi_[i - 2 * nj]);
+      } else {
+        psi_eta = 0.5 * (psi_[i + nj] - psi_[i - nj]);
+      }
+      // The elastic part has no stream function: its divergence is the change of the cell
+      // areas, which step() integrates from it (the discrete geometric conservation law).
+      ut_[i] = psi_eta + m.xi_x[i] * xdot_[i] + m.xi_y[i] * ydot_[i];
+      vt_[i] = -0.5 * (psi_[jp] - psi_[jm]) + m.eta_x[i] * xdot_[i] + m.eta_y[i] * ydot_[i];
+    }
   }
 }
 
-double EulerSolver::alpha_relative() const { return flow_.alpha_rad - frame_.angle; }
+double EulerSolver::alpha_relative() const { return flow_.alpha_rad - frames_[0].angle; }
 
 void EulerSolver::reframe(FlowState& s, const FrameMotion& f) {
-  const double g = flow_.gamma, turn = f.angle - frame_.angle;
-  const double c = std::cos(turn), sn = std::sin(turn);
-  std::vector<double> vx(grid_.size()), vy(grid_.size()), p(grid_.size());
-  for (int i = 0; i < grid_.size(); ++i) {
-    const double* q = &s.q[4 * i];
-    p[i] = pressure_relative({q[0], q[1], q[2], q[3]}, vt2_[i], g);
-    const double ux = q[1] / q[0] + vtx_[i], uy = q[2] / q[0] + vty_[i];  // absolute, old basis
-    vx[i] = c * ux + sn * uy;  // new basis: rotated back by the turn
-    vy[i] = -sn * ux + c * uy;
+  reframe(s, std::vector<FrameMotion>(nj_, f));
+}
+
+void EulerSolver::reframe(FlowState& s, const std::vector<FrameMotion>& frames) {
+  if (static_cast<int>(frames.size()) != nj_) {
+    throw std::invalid_argument("EulerSolver::reframe: one frame per grid line j expected");
   }
-  set_frame(f);
-  for (int i = 0; i < grid_.size(); ++i) {
-    const Conserved q = conserved_relative(s.q[4 * i], vx[i] - vtx_[i], vy[i] - vty_[i], p[i], vt2_[i], g);
-    for (int l = 0; l < 4; ++l) s.q[4 * i + l] = q[l];
+  // The absolute velocity turns back by each line's change of orientation; rho, rho|V|^2 and
+  // e are unchanged.
+  for (int j = 0; j < nj_; ++j) {
+    const double turn = frames[j].angle - frames_[j].angle;
+    const double c = std::cos(turn), sn = std::sin(turn);
+    for (int k = 0; k < nk_; ++k) {
+      double* q = &s.q[4 * (j + nj_ * k)];
+      const double mx = q[1], my = q[2];
+      q[1] = c * mx + sn * my;
+      q[2] = -sn * mx + c * my;
+    }
   }
+  set_frames(frames);
+  vtx_last_ = vtx_;
+  vty_last_ = vty_;
+  vol_ = vol_now_ = vol_before_ = metrics_.jac_inv;
   // The wall moves with the frame: restore tangency (time-accurate conditions from here on).
   time_accurate_ = true;
   primitives(s);
@@ -91,12 +181,13 @@ void EulerSolver::reframe(FlowState& s, const FrameMotion& f) {
 FlowState EulerSolver::freestream_state() const {
   FlowState s;
   s.q.resize(4 * grid_.size());
-  const double ar = alpha_relative();
-  const double ux = flow_.mach * std::cos(ar), uy = flow_.mach * std::sin(ar);
-  for (int i = 0; i < grid_.size(); ++i) {
-    const Conserved q = conserved_relative(1.0, ux - vtx_[i], uy - vty_[i], flow_.p_inf(),
-                                           vt2_[i], flow_.gamma);
-    for (int c = 0; c < 4; ++c) s.q[4 * i + c] = q[c];
+  for (int j = 0; j < nj_; ++j) {
+    const double ar = flow_.alpha_rad - frames_[j].angle;
+    const Conserved q = conserved(1.0, flow_.mach * std::cos(ar), flow_.mach * std::sin(ar),
+                                  flow_.p_inf(), flow_.gamma);
+    for (int k = 0; k < nk_; ++k) {
+      for (int c = 0; c < 4; ++c) s.q[4 * (j + nj_ * k) + c] = q[c];
+    }
   }
   return s;
 }
@@ -107,14 +198,14 @@ void EulerSolver::primitives(const FlowState& s) {
   for (int i = 0; i < grid_.size(); ++i) {
     const double* q = &s.q[4 * i];
     const double rho = q[0], u = q[1] / rho, v = q[2] / rho;
-    const double p = (g - 1.0) * (q[3] - 0.5 * rho * (u * u + v * v - vt2_[i]));  // eq. (8)
+    const double p = (g - 1.0) * (q[3] - 0.5 * rho * (u * u + v * v));
     rho_[i] = rho;
-    u_[i] = u;
-    v_[i] = v;
+    u_[i] = u - vtx_[i];  // V^ = V - V_t, eq. (2)
+    v_[i] = v - vty_[i];
     p_[i] = p;
     a_[i] = std::sqrt(g * p / rho);
-    uc_[i] = m.xi_x[i] * u + m.xi_y[i] * v;
-    vc_[i] = m.eta_x[i] * u + m.eta_y[i] * v;
+    uc_[i] = m.xi_x[i] * u + m.xi_y[i] * v - ut_[i];  // J^-1 U^ = J^-1 (U - U_t), eq. (9)
+    vc_[i] = m.eta_x[i] * u + m.eta_y[i] * v - vt_[i];
   }
 }
 
@@ -138,7 +229,7 @@ void EulerSolver::compute_rhs(const FlowState& s) {
       flux[4 * j + 0] = q[0] * U;
       flux[4 * j + 1] = q[1] * U + m.xi_x[i] * p_[i];
       flux[4 * j + 2] = q[2] * U + m.xi_y[i] * p_[i];
-      flux[4 * j + 3] = (q[3] + p_[i]) * U;
+      flux[4 * j + 3] = (q[3] + p_[i]) * U + p_[i] * ut_[i];  // e U^ + p U
       radius[j] = std::abs(U) + a_[i] * norm_xi_[i];  // sigma / J
       const int jm = j == 0 ? nj - 1 : j - 1, jp = j == nj - 1 ? 0 : j + 1;
       sens[j] = sensor(p_[row + jm], p_[i], p_[row + jp]);
@@ -181,7 +272,7 @@ void EulerSolver::compute_rhs(const FlowState& s) {
       flux[4 * k + 0] = q[0] * V;
       flux[4 * k + 1] = q[1] * V + m.eta_x[i] * p_[i];
       flux[4 * k + 2] = q[2] * V + m.eta_y[i] * p_[i];
-      flux[4 * k + 3] = (q[3] + p_[i]) * V;
+      flux[4 * k + 3] = (q[3] + p_[i]) * V + p_[i] * vt_[i];
       radius[k] = std::abs(V) + a_[i] * norm_eta_[i];
     }
     for (int k = 1; k < nk - 1; ++k) {
@@ -224,14 +315,17 @@ void EulerSolver::compute_rhs(const FlowState& s) {
     }
   }
 
-  // Frame source J^-1 S of eq. (10); div V_t = 0 for the rigid frame every line rides on.
+  // Frame source: each line's basis turns at omega_j, so d(rho V)/dt in that basis gains
+  // -omega_j x (rho V) (eq. 10 in absolute variables; div V_t is zero in the psi form).
   if (moving_) {
     for (int k = 1; k < nk - 1; ++k) {
       for (int j = 0; j < nj; ++j) {
         const int i = j + nj * k;
+        const double w = frames_[j].omega * vol_[i];
+        if (w == 0.0) continue;
         const double* q = &s.q[4 * i];
-        const auto src = frame_source(frame_, rx_[i], ry_[i], {q[0], q[1], q[2], q[3]}, p_[i], 0.0);
-        for (int l = 0; l < 4; ++l) rhs_[4 * i + l] += m.jac_inv[i] * src[l];
+        rhs_[4 * i + 1] += w * q[2];
+        rhs_[4 * i + 2] -= w * q[1];
       }
     }
   }
@@ -362,6 +456,7 @@ void EulerSolver::sweep_eta() {
 }
 
 void EulerSolver::apply_boundaries(FlowState& s, double cl) {
+  if (settings_.hold_boundaries) return;
   const grid::Metrics& m = metrics_;
   const double g = flow_.gamma;
   const int nj = nj_, nk = nk_;
@@ -370,7 +465,8 @@ void EulerSolver::apply_boundaries(FlowState& s, double cl) {
   // O(wall spacing) error: C_l converged at order 0.3 on nested 148/296/592 grids); the
   // weight wall_extrapolation_ grows from 0 to 1 over the startup iterations, because the
   // linear form amplifies the impulsive start. The wall is fixed in its frame, so this is
-  // tangency of the relative velocity. Pressure from the normal momentum equation relative
+  // tangency of the relative velocity, in the psi form of V_t that the fluxes use (zero mass
+  // flux through the wall to round-off). Pressure from the normal momentum equation relative
   // to the frame (paper sec. II.B, notes sec. 4),
   //   grad(eta).grad(p) = -rho U grad(eta).u_xi - rho grad(eta).a_t,
   // with a_t of eq. (5) at the wall (grad(eta).dV^/dt = 0 on a wall fixed in the frame).
@@ -389,15 +485,19 @@ void EulerSolver::apply_boundaries(FlowState& s, double cl) {
     const bool trailing_edge = j <= 1 || j == nj - 1;
     const double U = U1 + (trailing_edge ? 0.0 : w) * (U1 - U2);
     const double det = sx * ey - sy * ex;
-    const double u = U * ey / det, v = -U * ex / det;
+    // J^-1 V^ = 0 in the fluxes: eta_x u^ + eta_y v^ = psi's J^-1 V_t - grad(eta).V_t, the
+    // O(h^2) gap between the differenced and the pointwise V_t.
+    const double Vr = vt_[i0] - (ex * vtx_[i0] + ey * vty_[i0]);
+    const double u = (U * ey - sy * Vr) / det, v = (sx * Vr - ex * U) / det;
     const double u_xi = 0.5 * (u_[jp] - u_[jm]), v_xi = 0.5 * (v_[jp] - v_[jm]);
     const double p_xi = 0.5 * (p_[jp] - p_[jm]);
     // grad(eta).a_t, times J^-1 like every term here (the metrics carry one J^-1 each).
     double a_normal = 0.0;
     if (moving_) {
-      const auto acc = frame_acceleration(frame_, rx_[i0], ry_[i0]);
-      a_normal = m.jac_inv[i0] * (ex * (acc[0] - 2.0 * frame_.omega * v) +
-                                  ey * (acc[1] + 2.0 * frame_.omega * u));
+      const FrameMotion& f = frames_[j];
+      const auto acc = frame_acceleration(f, rx_[i0], ry_[i0]);
+      a_normal = m.jac_inv[i0] * (ex * (acc[0] - 2.0 * f.omega * v) +
+                                  ey * (acc[1] + 2.0 * f.omega * u));
     }
     const double p_eta = (-rho_[i0] * (U * (ex * u_xi + ey * v_xi) + a_normal) -
                           (ex * sx + ey * sy) * p_xi) /
@@ -414,25 +514,25 @@ void EulerSolver::apply_boundaries(FlowState& s, double cl) {
     const double rho = time_accurate_
                            ? rho_[i1] * std::pow(p / p_[i1], 1.0 / g)
                            : g / (g - 1.0) * p / (h_total - 0.5 * (u * u + v * v));
-    const Conserved q = conserved_relative(rho, u, v, p, vt2_[j], g);
+    const Conserved q = conserved(rho, u + vtx_[j], v + vty_[j], p, g);
     for (int l = 0; l < 4; ++l) s.q[4 * j + l] = q[l];
   }
 
   // Far field, k = nk-1: locally one-dimensional Riemann invariants normal to the boundary
   // with the point-vortex freestream of notes sec. 4, expressed relative to the frame: the
-  // absolute velocity (uf, vf) in the frame's basis, minus V_t; the boundary is fixed in the
-  // frame, so the characteristic speeds are the relative normal velocity +- a.
+  // absolute velocity (uf, vf) in line j's frame basis, minus V_t; the boundary is fixed in
+  // the frame, so the characteristic speeds are the relative normal velocity +- a.
   const double mach = flow_.mach, beta = std::sqrt(std::max(1e-6, 1.0 - mach * mach));
   const double circulation = settings_.circulation_correction ? 0.5 * mach * cl : 0.0;
   const double s_inf = flow_.p_inf();  // p / rho^gamma of the freestream (rho_inf = 1)
   const double two_g1 = 2.0 / (g - 1.0);
-  const double alpha_rel = alpha_relative();
-  const double u_inf = mach * std::cos(alpha_rel), v_inf = mach * std::sin(alpha_rel);
   for (int j = 0; j < nj; ++j) {
+    const double alpha_rel = flow_.alpha_rad - frames_[j].angle;
+    const double u_inf = mach * std::cos(alpha_rel), v_inf = mach * std::sin(alpha_rel);
     const int ib = j + nj * (nk - 1), ii = j + nj * (nk - 2);
     const double ex = m.eta_x[ib], ey = m.eta_y[ib], en = norm_eta_[ib];
     const double nx = ex / en, ny = ey / en;
-    const double rx = grid_.x[ib] - 0.25, ry = grid_.y[ib];
+    const double rx = shape_.x[ib] - 0.25, ry = shape_.y[ib];
     const double r = std::hypot(rx, ry), theta = std::atan2(ry, rx);
     const double sn = std::sin(theta - alpha_rel);
     const double vortex = circulation * beta / (2.0 * std::numbers::pi * r * (1.0 - mach * mach * sn * sn));
@@ -457,7 +557,7 @@ void EulerSolver::apply_boundaries(FlowState& s, double cl) {
     }
     const double rho = std::pow(a * a / (g * entropy), 1.0 / (g - 1.0));
     const double p = rho * a * a / g;
-    const Conserved q = conserved_relative(rho, u, v, p, vt2_[ib], g);
+    const Conserved q = conserved(rho, u + vtx_[ib], v + vty_[ib], p, g);
     for (int l = 0; l < 4; ++l) s.q[4 * ib + l] = q[l];
   }
 }
@@ -467,7 +567,7 @@ void EulerSolver::check(const FlowState& s, int step, double time) const {
   for (int i = 0; i < grid_.size(); ++i) {
     const double* q = &s.q[4 * i];
     const double rho = q[0];
-    const double p = (g - 1.0) * (q[3] - 0.5 * (q[1] * q[1] + q[2] * q[2]) / rho + 0.5 * rho * vt2_[i]);
+    const double p = (g - 1.0) * (q[3] - 0.5 * (q[1] * q[1] + q[2] * q[2]) / rho);
     if (!(rho > 0.0) || !(p > 0.0) || !std::isfinite(q[1]) || !std::isfinite(q[2])) {
       char msg[200];
       std::snprintf(msg, sizeof msg,
@@ -497,14 +597,36 @@ double EulerSolver::iterate(FlowState& s, int iteration, double dt_factor) {
   return std::sqrt(sum / count);
 }
 
+// M: an increment of the absolute variables to the paper's relative ones (eq. 2, 8 with V_t
+// held): rho u^ = rho u - V_t,x rho, e^ = e - V_t . (rho V).
+void EulerSolver::to_relative(double* r, int i) const {
+  const double vx = vtx_[i], vy = vty_[i];
+  r[3] -= vx * r[1] + vy * r[2];
+  r[1] -= vx * r[0];
+  r[2] -= vy * r[0];
+}
+
+// M^-1.
+void EulerSolver::to_absolute(double* r, int i) const {
+  const double vx = vtx_[i], vy = vty_[i];
+  r[1] += vx * r[0];
+  r[2] += vy * r[0];
+  r[3] += vx * r[1] + vy * r[2];
+}
+
 void EulerSolver::implicit_update(FlowState& s, int step, double time) {
+  // The factored operator of eq. (16) acts on the relative variables.
+  if (moving_) {
+    for (int i = 0; i < grid_.size(); ++i) to_relative(&rhs_[4 * i], i);
+  }
   sweep_xi();
   sweep_eta();
   if (moving_) solve_source_factor();
   for (int k = 1; k < nk_ - 1; ++k) {
     for (int j = 0; j < nj_; ++j) {
       const int i = j + nj_ * k;
-      const double J = 1.0 / metrics_.jac_inv[i];
+      const double J = 1.0 / vol_[i];
+      if (moving_) to_absolute(&rhs_[4 * i], i);
       for (int l = 0; l < 4; ++l) s.q[4 * i + l] += J * rhs_[4 * i + l];
     }
   }
@@ -522,7 +644,7 @@ void EulerSolver::solve_source_factor() {
       const int i = j + nj_ * k;
       const double h = h_[i];
       const double rho = rho_[i];
-      const auto D = frame_source_jacobian(frame_, rx_[i], ry_[i],
+      const auto D = frame_source_jacobian(frames_[j], rx_[i], ry_[i],
                                            {rho, rho * u_[i], rho * v_[i], 0.0}, vt2_[i],
                                            flow_.gamma, 0.0);
       double* b = &rhs_[4 * i];
@@ -557,6 +679,40 @@ EulerSolver::StepResult EulerSolver::step(FlowState& s, const FlowState& now,
     const double dtau = pseudo_scale * h_local_[i];
     h_[i] = dtau / (1.0 + (1.0 + phi) * dtau / dt);
   }
+  s = now;
+  if (!settings_.hold_boundaries) {
+    const double g = flow_.gamma;
+    for (int i = 0; i < grid_.size(); ++i) {
+      const double w = carry_weight_[i];
+      const double dvx = w * (vtx_[i] - vtx_last_[i]), dvy = w * (vty_[i] - vty_last_[i]);
+      if (dvx == 0.0 && dvy == 0.0) continue;
+      double* q = &s.q[4 * i];
+      const double rho = q[0], u = q[1] / rho, v = q[2] / rho;
+      const double p = (g - 1.0) * (q[3] - 0.5 * rho * (u * u + v * v));
+      const Conserved c = conserved(rho, u + dvx, v + dvy, p, g);
+      for (int l = 0; l < 4; ++l) q[l] = c[l];
+    }
+  }
+  // Cell areas at t^(n+1): the discrete geometric conservation law, the same three-point
+  // backward scheme applied to dJ^-1/dt = delta_xi(J^-1 U_g) + delta_eta(J^-1 V_g) with the
+  // elastic grid velocity's contravariant components (the frames' part is divergence-free),
+  // so that a uniform state has a zero unsteady residual R* on a deforming grid.
+  vol_ = vol_now_;
+  if (deforming_) {
+    const grid::Metrics& m = metrics_;
+    for (int k = 1; k < nk_ - 1; ++k) {
+      for (int j = 0; j < nj_; ++j) {
+        const int i = j + nj_ * k;
+        const int jp = (j + 1) % nj_ + nj_ * k, jm = (j + nj_ - 1) % nj_ + nj_ * k;
+        const auto ug = [&](int c) { return m.xi_x[c] * xdot_[c] + m.xi_y[c] * ydot_[c]; };
+        const auto vg = [&](int c) { return m.eta_x[c] * xdot_[c] + m.eta_y[c] * ydot_[c]; };
+        const double div = 0.5 * (ug(jp) - ug(jm)) + 0.5 * (vg(i + nj_) - vg(i - nj_));
+        double v = (1.0 + 2.0 * phi) * vol_now_[i] + dt * div;
+        if (before) v -= phi * vol_before_[i];
+        vol_[i] = v / (1.0 + phi);
+      }
+    }
+  }
   StepResult result;
   for (int sub = 0; sub < subiterations; ++sub) {
     primitives(s);
@@ -566,12 +722,12 @@ EulerSolver::StepResult EulerSolver::step(FlowState& s, const FlowState& now,
     for (int k = 1; k < nk_ - 1; ++k) {
       for (int j = 0; j < nj_; ++j) {
         const int i = j + nj_ * k;
-        const double jac_inv = metrics_.jac_inv[i], h = h_[i];
+        const double jac_inv = vol_[i], h = h_[i];
         for (int l = 0; l < 4; ++l) {
           const int c = 4 * i + l;
-          double dq = (1.0 + phi) * s.q[c] - (1.0 + 2.0 * phi) * now.q[c];
-          if (before) dq += phi * before->q[c];
-          rhs_[c] = h * (rhs_[c] - jac_inv * dq / dt);
+          double dq = (1.0 + phi) * jac_inv * s.q[c] - (1.0 + 2.0 * phi) * vol_now_[i] * now.q[c];
+          if (before) dq += phi * vol_before_[i] * before->q[c];
+          rhs_[c] = h * (rhs_[c] - dq / dt);
         }
         const double r = rhs_[4 * i] / (jac_inv * h);  // R* of the density, per unit J^-1
         sum += r * r;
@@ -584,6 +740,10 @@ EulerSolver::StepResult EulerSolver::step(FlowState& s, const FlowState& now,
     implicit_update(s, step_index, time);
   }
   result.subiterations = subiterations;
+  vtx_last_ = vtx_;
+  vty_last_ = vty_;
+  vol_before_ = vol_now_;
+  vol_now_ = vol_;
   return result;
 }
 
@@ -624,7 +784,7 @@ std::vector<double> EulerSolver::surface_cp(const FlowState& s) const {
   const double q_inf = 0.5 * flow_.mach * flow_.mach;
   for (int j = 0; j < nj_; ++j) {
     const double* q = &s.q[4 * j];
-    cp[j] = (pressure_relative({q[0], q[1], q[2], q[3]}, vt2_[j], flow_.gamma) - flow_.p_inf()) / q_inf;
+    cp[j] = (pressure({q[0], q[1], q[2], q[3]}, flow_.gamma) - flow_.p_inf()) / q_inf;
   }
   return cp;
 }
@@ -636,13 +796,13 @@ AeroCoefficients EulerSolver::coefficients(const FlowState& s) const {
   double fx = 0.0, fy = 0.0, mz = 0.0;
   for (int j = 0; j < nj_; ++j) {
     const int jp = (j + 1) % nj_;
-    const double dx = grid_.x[jp] - grid_.x[j], dy = grid_.y[jp] - grid_.y[j];
+    const double dx = shape_.x[jp] - shape_.x[j], dy = shape_.y[jp] - shape_.y[j];
     const double c = 0.5 * (cp[j] + cp[jp]);
     const double px = c * dy, py = -c * dx;
     fx += px;
     fy += py;
-    const double xm = 0.5 * (grid_.x[jp] + grid_.x[j]) - settings_.moment_x;
-    const double ym = 0.5 * (grid_.y[jp] + grid_.y[j]) - settings_.moment_y;
+    const double xm = 0.5 * (shape_.x[jp] + shape_.x[j]) - settings_.moment_x;
+    const double ym = 0.5 * (shape_.y[jp] + shape_.y[j]) - settings_.moment_y;
     mz += xm * py - ym * px;
   }
   // Lift and drag normal and parallel to the freestream as the frame sees it.

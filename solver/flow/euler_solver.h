@@ -1,22 +1,32 @@
 // Euler solver on an O-grid, ARC2D style (paper sec. II.B; Pulliam, AIAA J. 24(12) 1986;
-// Pulliam & Chaussee, J. Comput. Phys. 39, 1981), relative to the frame the grid rides on
-// (docs/moving-frames.md; a frame at rest is the fixed-frame solver):
-// - residual R = -(delta_xi E^ + delta_eta F^) + D + S^, second-order central differences of
-//   the fluxes of eq. (7) with the pressure of eq. (8), Pulliam's nonlinear 2nd/4th-difference
-//   dissipation D (notes sec. 4) applied to Q, so a uniform flow stays uniform on any grid,
-//   and the frame source S^ of eq. (10) when the frame moves;
-// - the diagonal approximate factorization of eq. (16):
+// Pulliam & Chaussee, J. Comput. Phys. 39, 1981), on a grid whose every radial line j rides
+// on its own moving frame j (paper sec. II, Fig. 1-2; docs/moving-frames.md). A frame at rest
+// is the fixed-frame solver.
+// - State: at each point the absolute conserved variables (rho, rho u, rho v, e), the
+//   velocity V = V^ + V_t (eq. 2) in the basis of the point's frame and e = p/(gamma-1) +
+//   rho |V|^2/2: algebraically the paper's relative variables (eq. 7-8) shifted by V_t, but
+//   with a state that does not change when a fluid at rest is seen from moving frames.
+// - Residual R = -(delta_xi E + delta_eta F) + D + J^-1 S, the fluxes of eq. (7) written with
+//   the absolute variables and the relative contravariant velocities U^ = U - U_t, V^ = V - V_t
+//   of eq. (9), the transformation part taken as differences of the stream function psi of
+//   V_t (J^-1 U_t = psi_eta, J^-1 V_t = -psi_xi), so that its discrete divergence vanishes
+//   identically whatever the frames do; Pulliam's nonlinear 2nd/4th-difference dissipation D
+//   (notes sec. 4) on the state; S = -omega_j x (rho V), the turning of frame j's basis (eq. 10
+//   in these variables).
+// - The implicit operator is the paper's, in its relative variables: the diagonal
+//   approximate factorization of eq. (16),
 //     T_xi (I + h delta_xi Lambda_xi - h D_xi) T_xi^-1 T_eta (I + h delta_eta Lambda_eta
-//     - h D_eta) T_eta^-1 (I - h D^) dQ^ = h R,
-//   scalar pentadiagonal solves (periodic in xi across the wake of the O-grid);
+//     - h D_eta) T_eta^-1 (I - h D^) dQ^ = h R^,
+//   with T of eq. (19)-(20) and D^ of (A1); R^ = M R and dQ = M^-1 dQ^, M the pointwise map
+//   from absolute to relative variables. Scalar pentadiagonal solves, periodic in xi across
+//   the wake of the O-grid.
 // - steady runs (solve): local time step h = dt_ref / (1 + sqrt(J)), Euler implicit;
 //   time-accurate runs (step): eq. (11) by sub-iterations in pseudo-time;
 // - explicit boundary conditions after each update: inviscid wall and characteristic far
 //   field with the point-vortex correction.
 //
-// State: FlowState, conserved (rho, rho_u, rho_v, e) per grid point relative to the frame,
-// not scaled by J^-1. The grid and its metrics are fixed parameters; the solver owns only
-// scratch arrays and the frame.
+// FlowState is not scaled by J^-1. The grid and its metrics are fixed parameters; the solver
+// owns only scratch arrays and the frames.
 #pragma once
 
 #include <functional>
@@ -31,7 +41,9 @@
 namespace aeroel::flow {
 
 struct FlowState {
-  std::vector<double> q;  // 4 per point, index 4 * (j + nj * k) + component
+  // 4 per point, index 4 * (j + nj * k) + component: rho, rho u, rho v, e with the absolute
+  // velocity in the basis of line j's frame.
+  std::vector<double> q;
 };
 
 struct SteadySettings {
@@ -44,6 +56,10 @@ struct SteadySettings {
   double residual_drop_orders = 10.0;  // stop when the L2 residual fell by this much
   bool circulation_correction = true;
   double moment_x = 0.25, moment_y = 0.0;  // moment reference point (chords)
+  // Leave the boundary rows as they are instead of applying the wall and far-field
+  // conditions: for tests of the interior scheme alone (freestream preservation in moving
+  // frames, where a moving wall would rightly set a fluid at rest in motion).
+  bool hold_boundaries = false;
 };
 
 struct AeroCoefficients {
@@ -69,20 +85,38 @@ class EulerSolver {
   EulerSolver(const grid::StructuredGrid& grid, const FlowConditions& flow,
               const SteadySettings& settings);
 
-  // The frame every grid line rides on (rigid motion; moving_frame.h). The state is relative
-  // to it: set the frame of time t^(n+1) before a step. The freestream of FlowConditions is
-  // inertial; the frame sees it at the incidence alpha_relative() = alpha - frame angle.
-  // Default: a frame at rest with the inertial axes.
+  // The frame every grid line rides on (rigid motion; moving_frame.h). Set the frame of
+  // time t^(n+1) before a step. The freestream of FlowConditions is inertial; the frame sees
+  // it at the incidence alpha_relative() = alpha - frame angle. Default: a frame at rest with
+  // the inertial axes.
   void set_frame(const FrameMotion& frame);
-  const FrameMotion& frame() const { return frame_; }
+  // One frame per radial grid line j (nj of them): line j and its points ride on frames[j].
+  // The grid's coordinates are every frame's own (x^, y^): what differs between lines is the
+  // frames' motion, which enters through V_t, a_t and the rotation of each basis.
+  void set_frames(const std::vector<FrameMotion>& frames);
+  // Line 0's frame, the reference of the force coefficients (the only one in a rigid motion).
+  const FrameMotion& frame() const { return frames_[0]; }
+  const std::vector<FrameMotion>& frames() const { return frames_; }
   double alpha_relative() const;
-  // Sets the frame and re-expresses the state relative to it, keeping the absolute velocity,
-  // density and pressure at every point: how a run starts moving from a steady solution
-  // without an impulse to the fluid (the frame's velocity may jump at t = 0). Then applies
-  // the time-accurate boundary conditions.
+  // Sets the frame(s) and re-expresses the state in the new bases, keeping the absolute
+  // velocity, density and pressure at every point: how a run starts moving from a steady
+  // solution without an impulse to the fluid (the frame's velocity may jump at t = 0). Then
+  // applies the time-accurate boundary conditions.
   void reframe(FlowState& state, const FrameMotion& frame);
+  void reframe(FlowState& state, const std::vector<FrameMotion>& frames);
 
-  // Uniform freestream relative to the frame (boundary conditions not applied).
+  // Elastic deformation of the lines (paper sec. IV.A, eq. 50): wall point j sits at
+  // (dx[j], dy[j]) from its undeformed place and moves at (dx_dot[j], dy_dot[j]), both in
+  // frame j's coordinates (chords, per unit t); point (j, k) moves by r_j1 / r_jk times that
+  // (r from mid-chord). The metrics are those of the deformed grid (shape()); the cell areas
+  // of time-accurate steps follow the discrete geometric conservation law (step()); the
+  // elastic motion adds to the grid velocity V_t of the wall condition and the fluxes. For the
+  // time level of the next step, like set_frames (either order). All zero: the rigid grid.
+  void set_deformation(const std::vector<double>& dx, const std::vector<double>& dy,
+                       const std::vector<double>& dx_dot, const std::vector<double>& dy_dot);
+  const grid::StructuredGrid& shape() const { return shape_; }
+
+  // Uniform freestream, in each line's frame basis (boundary conditions not applied).
   FlowState freestream_state() const;
 
   // One implicit step with the local time step scaled by dt_factor; returns the L2 density
@@ -102,11 +136,16 @@ class EulerSolver {
     // sub-iteration.
     double first_correction = 0.0, last_correction = 0.0;
   };
-  // One physical step of eq. (11) from `now` (t^n, frame of t^n) and `before` (t^(n-1), or
-  // null on the first step: Euler implicit) to t^(n+1) with the frame already set to
+  // One physical step of eq. (11) from `now` (t^n, frames of t^n) and `before` (t^(n-1), or
+  // null on the first step: Euler implicit) to t^(n+1) with the frames already set to
   // t^(n+1): `subiterations` sub-iterations of eq. (13) in pseudo-time with the local step
-  // dtau_ref / (1 + sqrt(J)) on `state` (start: a copy of `now`) through the factored
-  // operator of eq. (16) and (I - h D^). Time-accurate boundary conditions from then on.
+  // dtau_ref / (1 + sqrt(J)) through the factored operator of eq. (16) and (I - h D^), the
+  // result in `state`. They start from `now` with the fluid near the wall carried along by
+  // the wall's change of V_t since t^n, weighted by r_wall / r (r from mid-chord, as in
+  // eq. 50): the wall condition will move that fluid, and starting from where it will be
+  // makes the sub-iterations converge ~3x further in 30 than starting from `now` (plunge,
+  // M 0.5). With hold_boundaries there is no wall to follow: they start from `now`.
+  // Time-accurate boundary conditions from then on.
   // Throws SolverError(step_index, time, ...) on divergence.
   StepResult step(FlowState& state, const FlowState& now, const FlowState* before, double dt,
                   int subiterations, double dtau_ref, int step_index, double time);
@@ -128,25 +167,41 @@ class EulerSolver {
   void sweep_xi();
   void sweep_eta();
   void apply_boundaries(FlowState& state, double cl);
+  void update_geometry();
+  void update_transformation();
+  void to_relative(double* r, int i) const;
+  void to_absolute(double* r, int i) const;
   void implicit_update(FlowState& state, int step, double time);
   void solve_source_factor();
   void check(const FlowState& state, int step, double time) const;
 
   const grid::StructuredGrid& grid_;
-  grid::Metrics metrics_;
+  grid::StructuredGrid shape_;  // the grid deformed by set_deformation (grid_ when rigid)
+  grid::Metrics metrics_;       // of shape_
   FlowConditions flow_;
   SteadySettings settings_;
   int nj_, nk_;
   // Fixed per point: J, |grad xi| / J, |grad eta| / J, steady local time step; h_ is the
   // step the implicit operator uses (local, or the dual-time step of step()).
   std::vector<double> jac_, norm_xi_, norm_eta_, h_local_, h_;
-  // Per point, set with the frame: r^ from the frame origin, V_t (eq. 3) and |V_t|^2.
-  std::vector<double> rx_, ry_, vtx_, vty_, vt2_;
-  FrameMotion frame_;
-  bool moving_ = false;         // the frame has a velocity, acceleration or rotation
+  // Per point, set with the frames: r^ from its frame's origin, V_t (eq. 3) and |V_t|^2 in its
+  // frame's basis, the stream function psi of V_t in grid coordinates, and the transformation
+  // contravariant velocities J^-1 U_t = psi_eta, J^-1 V_t = -psi_xi (central differences,
+  // like the metrics).
+  std::vector<double> rx_, ry_, vtx_, vty_, vt2_, psi_, ut_, vt_;
+  // V_t of the frames the last step ended on (or reframe set), and the weight r_wall / r with
+  // which step() carries the fluid with the wall's change of V_t in its first guess.
+  std::vector<double> vtx_last_, vty_last_, carry_weight_;
+  // Elastic grid velocity in the frame (set_deformation), and the cell areas J^-1 of the
+  // time levels n+1 (being solved), n and n-1 (the geometric ones unless deforming).
+  std::vector<double> xdot_, ydot_, vol_, vol_now_, vol_before_;
+  bool deforming_ = false;
+  std::vector<FrameMotion> frames_;
+  bool moving_ = false;  // some frame has a velocity, acceleration or rotation
   bool time_accurate_ = false;  // set by step() and reframe(): wall density from entropy
-  // Per point, each iteration: primitive variables and sound speed; contravariant
-  // velocities U/J, V/J; second-difference coefficients eps2 in xi and eta.
+  // Per point, each iteration: density, velocity relative to the frame (u^, v^), pressure,
+  // sound speed; relative contravariant velocities U^/J, V^/J; second-difference
+  // coefficients eps2 in xi and eta.
   std::vector<double> rho_, u_, v_, p_, a_, uc_, vc_, eps_xi_, eps_eta_;
   std::vector<double> rhs_;  // 4 per point: h R, then the ADI unknowns in place
   // Scratch of one grid line, 4 per point (fluxes, faces, pentadiagonal bands).

@@ -17,9 +17,10 @@ add_test(NAME FlowOutputs.LoopPlotIsValidSvg
           ${PROJECT_SOURCE_DIR}/scripts/plot_loops.py)
 set_tests_properties(FlowOutputs.LoopPlotIsValidSvg PROPERTIES LABELS service)
 
-# scripts/plot_response.py on a one-period run of pitch-plunge-u4 on a small grid (the SVG
-# parsed as XML).
+# scripts/plot_response.py on a one-period run of pitch-plunge-u4 (the SVG parsed as XML), on
+# the default grid: time-accurate runs on grids of 80 x 25 and smaller go unstable at the
+# trailing edge within a period (README, known limitations).
 add_test(NAME AeroelasticOutputs.ResponsePlotIsValidSvg
-  COMMAND sh -c "rm -rf response_run && $<TARGET_FILE:aeroel> run --preset pitch-plunge-u4 --set grid.points_around=80 --set grid.points_normal=25 --set time.periods=1 --set time.steps_per_period=16 --set time.subiterations=5 --out response_run >/dev/null 2>&1 && python3 ${PROJECT_SOURCE_DIR}/scripts/plot_response.py response_run --out response_run/response.svg && python3 -c \"import sys, xml.dom.minidom as m; m.parse(sys.argv[1])\" response_run/response.svg"
+  COMMAND sh -c "rm -rf response_run && $<TARGET_FILE:aeroel> run --preset pitch-plunge-u4 --set time.periods=1 --set time.steps_per_period=16 --set time.subiterations=5 --out response_run >/dev/null 2>&1 && python3 ${PROJECT_SOURCE_DIR}/scripts/plot_response.py response_run --out response_run/response.svg && python3 -c \"import sys, xml.dom.minidom as m; m.parse(sys.argv[1])\" response_run/response.svg"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(AeroelasticOutputs.ResponsePlotIsValidSvg PROPERTIES LABELS service)

@@ -229,14 +229,18 @@ TEST(AeroelasticResults, RowsHaveTheHeadersColumns) {
   const aeroelastic::SectionFlowSample s{3, 1.5, 4.5, -0.01, 0.3, -0.02, 0.001, 1e-4, 0.0};
   EXPECT_EQ(response_series_row(s), "1.5,4.5,-0.01,0.3,-0.02,0.001,0.0001\n");
   EXPECT_EQ(flutter_runs_header(),
-            "mach,u_star,growth_rate,frequency,classification,hit_alpha_limit,steps\n");
+            "mach,u_star,growth_rate,frequency,classification,hit_alpha_limit,steps,flow_failure\n");
   aeroelastic::FlutterRun run;
   run.u_star = 6;
   run.response.growth_rate = -0.002;
   run.response.frequency = 0.15;
   run.response.classification = "damped";
   run.steps = 1000;
-  EXPECT_EQ(flutter_runs_row(0.5, run), "0.5,6,-0.002,0.15,damped,0,1000\n");
+  EXPECT_EQ(flutter_runs_row(0.5, run), "0.5,6,-0.002,0.15,damped,0,1000,\n");
+  run.response.classification = "divergent";
+  run.flow_failure = "flow diverged at cell (j, k) = (0, 1): rho = -1";
+  EXPECT_EQ(flutter_runs_row(0.5, run),
+            "0.5,6,-0.002,0.15,divergent,0,1000,\"flow diverged at cell (j, k) = (0, 1): rho = -1\"\n");
 }
 
 TEST(AeroelasticResults, TheodorsenReferenceOfTheNotesSection) {

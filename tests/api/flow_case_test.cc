@@ -395,8 +395,9 @@ TEST(FlowResults, MovingFlowVtsIsInertial) {
   flow::FlowConditions conditions;
   conditions.mach = 0.5;
   // A fluid at rest in the inertial frame, seen from an airfoil pitched 10 deg nose up and
-  // turning nose up at 0.1 rad per unit t about the quarter chord: V^ = -V_t, and
-  // e^ = p/(gamma-1) + rho |V^|^2/2 - rho |V_t|^2/2 = p/(gamma-1) (eq. 8).
+  // turning nose up at 0.1 rad per unit t about the quarter chord: the state (absolute
+  // velocity in the frame's basis, euler_solver.h) is V = 0, e = p/(gamma-1); the relative
+  // velocity is V^ = -V_t (eq. 2).
   flow::FrameMotion frame;
   frame.angle = -10.0 * kRad;
   frame.omega = -0.1;
@@ -404,10 +405,9 @@ TEST(FlowResults, MovingFlowVtsIsInertial) {
   flow::FlowState state;
   state.q.resize(4 * g.size());
   for (int i = 0; i < g.size(); ++i) {
-    const auto vt = flow::transformation_velocity(frame, g.x[i] - 0.25, g.y[i]);
     state.q[4 * i] = 1.0;
-    state.q[4 * i + 1] = -vt[0];
-    state.q[4 * i + 2] = -vt[1];
+    state.q[4 * i + 1] = 0.0;
+    state.q[4 * i + 2] = 0.0;
     state.q[4 * i + 3] = p / (conditions.gamma - 1.0);
   }
   const std::string text = flow_vts(g, state, conditions, frame);  // 9 significant digits

@@ -104,7 +104,7 @@ TEST(RunAeroelasticTest, FlutterSearchWritesRunsAndSummary) {
   const RunOutcome outcome = run(parsed(d), sink);
   ASSERT_EQ(outcome.status, RunStatus::Succeeded) << outcome.error;
   const std::string header =
-      "mach,u_star,growth_rate,frequency,classification,hit_alpha_limit,steps\n";
+      "mach,u_star,growth_rate,frequency,classification,hit_alpha_limit,steps,flow_failure\n";
   EXPECT_EQ(sink.header, header);
   ASSERT_TRUE(sink.files.count("runs.csv"));
   const std::string& runs = sink.files["runs.csv"];
@@ -114,7 +114,7 @@ TEST(RunAeroelasticTest, FlutterSearchWritesRunsAndSummary) {
   EXPECT_LE(s["runs"].size(), 3u);
   EXPECT_EQ(sink.rows.size(), s["runs"].size());
   for (const std::string& row : sink.rows) {
-    EXPECT_EQ(columns(row), 7) << row;
+    EXPECT_EQ(columns(row), 8) << row;  // flow_failure empty: no quoted commas
     EXPECT_NE(runs.find(row), std::string::npos);
   }
   EXPECT_EQ(sink.rows[0].rfind("0.5,4,", 0), 0u) << sink.rows[0];
@@ -143,7 +143,7 @@ TEST(RunAeroelasticTest, AFailedSearchRunNamesTheRunAndKeepsRunsCsv) {
   EXPECT_EQ(outcome.summary["error"], outcome.error);
   ASSERT_TRUE(sink.files.count("runs.csv"));
   EXPECT_EQ(sink.files["runs.csv"],
-            "mach,u_star,growth_rate,frequency,classification,hit_alpha_limit,steps\n");
+            "mach,u_star,growth_rate,frequency,classification,hit_alpha_limit,steps,flow_failure\n");
 }
 
 }  // namespace

@@ -7,6 +7,7 @@ aeroel_test(elastica_validation_test validation structure/elastica_validation_te
 aeroel_test(pentadiagonal_test unit flow/pentadiagonal_test.cc LIBS aeroel_solver)
 aeroel_test(eigensystem_test unit flow/eigensystem_test.cc LIBS aeroel_solver)
 aeroel_test(moving_frame_test unit flow/moving_frame_test.cc LIBS aeroel_solver)
+aeroel_test(multiple_frames_test verification flow/multiple_frames_test.cc LIBS aeroel_solver)
 aeroel_test(freestream_test unit flow/freestream_test.cc LIBS aeroel_solver)
 target_compile_definitions(freestream_test PRIVATE AEROEL_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 aeroel_test(steady_euler_test validation flow/steady_euler_test.cc LIBS aeroel_solver)
@@ -17,3 +18,4 @@ aeroel_test(section_flow_test validation aeroelastic/section_flow_test.cc LIBS a
 aeroel_test(theodorsen_test unit aeroelastic/theodorsen_test.cc LIBS aeroel_solver)
 aeroel_test(flutter_search_test validation aeroelastic/flutter_search_test.cc LIBS aeroel_solver)
 aeroel_test(flexible_airfoil_test verification structure/flexible_airfoil_test.cc LIBS aeroel_solver)
+aeroel_test(skin_frames_test validation aeroelastic/skin_frames_test.cc LIBS aeroel_solver)

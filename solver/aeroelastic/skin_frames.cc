@@ -1,0 +1,52 @@
+#include "solver/aeroelastic/skin_frames.h"
+
+#include <cmath>
+
+namespace aeroel::aeroelastic {
+
+std::vector<structure::SurfacePoint> attach_wall(const structure::FlexibleAirfoil& skin,
+                                                 const grid::StructuredGrid& grid,
+                                                 const FlowScales& scales) {
+  std::vector<structure::SurfacePoint> wall(grid.nj);
+  for (int j = 0; j < grid.nj; ++j) {
+    wall[j] = structure::locate(skin, scales.length * structure::Vec2(grid.x[j], grid.y[j]));
+  }
+  return wall;
+}
+
+std::vector<flow::FrameMotion> line_frames(const structure::FlexibleAirfoil& skin,
+                                           const structure::BeamState& state,
+                                           const std::vector<structure::SurfacePoint>& wall,
+                                           const FlowScales& scales) {
+  const double L = scales.length, T = scales.time;
+  std::vector<flow::FrameMotion> frames(wall.size());
+  // Lines on the same element share its frame: compute each element's once.
+  std::vector<int> done(skin.model.elements.size(), -1);
+  for (std::size_t j = 0; j < wall.size(); ++j) {
+    const int e = wall[j].element;
+    if (done[e] >= 0) {
+      frames[j] = frames[done[e]];
+      continue;
+    }
+    const structure::ElementFrame ef = structure::element_frame(skin, state, e);
+    flow::FrameMotion f;
+    f.angle = ef.angle;
+    f.omega = ef.omega * T;
+    f.omega_dot = ef.omega_dot * T * T;
+    f.origin_hat_x = ef.origin_hat.x() / L;
+    f.origin_hat_y = ef.origin_hat.y() / L;
+    f.origin_x = ef.origin.x() / L;
+    f.origin_y = ef.origin.y() / L;
+    const auto v = f.to_frame(ef.velocity.x() * T / L, ef.velocity.y() * T / L);
+    const auto a = f.to_frame(ef.acceleration.x() * T * T / L, ef.acceleration.y() * T * T / L);
+    f.vx = v[0];
+    f.vy = v[1];
+    f.ax = a[0];
+    f.ay = a[1];
+    frames[j] = f;
+    done[e] = static_cast<int>(j);
+  }
+  return frames;
+}
+
+}  // namespace aeroel::aeroelastic

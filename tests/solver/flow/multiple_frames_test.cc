@@ -1,0 +1,135 @@
+// Freestream preservation in multiple moving frames (moving-frames issue, acceptance 2): a
+// fluid at rest in the inertial frame, seen from a grid whose every radial line j rides on
+// its own frame with a smooth random translation and rotation, stays at rest. Bound 1e-10 on
+// the absolute velocity after 200 steps (the issue's). What makes it hold to round-off
+// (euler_solver.h): the state is the absolute velocity, which is zero in every basis; the
+// transformation fluxes are differences of the stream function of V_t, whose discrete
+// divergence is zero whatever the frames do; the turning of each basis acts on V = 0.
+//
+// The wall and far-field conditions are held (SteadySettings::hold_boundaries): a moving
+// wall rightly sets a fluid at rest in motion, and this test is of the interior scheme, the
+// residual, the factored operator and the three-point backward time stepping. With no wall
+// to follow, the sub-iterations start from the previous state (EulerSolver::step), and only
+// 3 of them per step are run, so that nothing but the scheme's own exactness can keep the
+// fluid at rest (a converged sub-iteration would hide an inexact one).
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "solver/flow/euler_solver.h"
+#include "solver/grid/ogrid.h"
+
+namespace aeroel::flow {
+namespace {
+
+// One line's frame: rotation theta(t) and origin r_o(t) (inertial), each a sum of two
+// sinusoids with random amplitudes, frequencies and phases; the frame's velocity,
+// acceleration and angular rates are their exact derivatives.
+struct RandomFrame {
+  double theta[2], w_theta[2], ph_theta[2];
+  double x[2], w_x[2], ph_x[2], y[2], w_y[2], ph_y[2];
+  double origin_hat_x, origin_hat_y;
+
+  static double f(const double* a, const double* w, const double* ph, double t, int d) {
+    double s = 0.0;
+    for (int m = 0; m < 2; ++m) {
+      const double arg = w[m] * t + ph[m], wd = std::pow(w[m], d);
+      s += a[m] * wd * (d == 0 ? std::sin(arg) : d == 1 ? std::cos(arg) : -std::sin(arg));
+    }
+    return s;
+  }
+
+  FrameMotion at(double t) const {
+    FrameMotion fm;
+    fm.angle = f(theta, w_theta, ph_theta, t, 0);
+    fm.omega = f(theta, w_theta, ph_theta, t, 1);
+    fm.omega_dot = f(theta, w_theta, ph_theta, t, 2);
+    fm.origin_hat_x = origin_hat_x;
+    fm.origin_hat_y = origin_hat_y;
+    fm.origin_x = origin_hat_x + f(x, w_x, ph_x, t, 0);
+    fm.origin_y = origin_hat_y + f(y, w_y, ph_y, t, 0);
+    const auto v = fm.to_frame(f(x, w_x, ph_x, t, 1), f(y, w_y, ph_y, t, 1));
+    const auto a = fm.to_frame(f(x, w_x, ph_x, t, 2), f(y, w_y, ph_y, t, 2));
+    fm.vx = v[0];
+    fm.vy = v[1];
+    fm.ax = a[0];
+    fm.ay = a[1];
+    return fm;
+  }
+};
+
+TEST(MultipleFrames, FluidAtRestStaysAtRestWithAFramePerLine) {
+  const grid::StructuredGrid g = grid::make_ogrid(grid::naca4("0012"), grid::OGridSettings{});
+  SteadySettings settings;
+  settings.hold_boundaries = true;
+  const FlowConditions rest{0.0, 0.0, 1.4};  // Mach 0: the fluid is at rest
+  EulerSolver solver(g, rest, settings);
+
+  // Rotations up to ~0.3 rad and translations up to ~0.6 chords, periods 10 to 60 c/a_inf,
+  // independent from line to line; each frame's origin is its line's wall point.
+  std::mt19937 rng(20261213);
+  std::uniform_real_distribution<double> amp(-0.15, 0.15), freq(0.1, 0.6), phase(0.0, 6.283);
+  std::vector<RandomFrame> motion(g.nj);
+  for (int j = 0; j < g.nj; ++j) {
+    RandomFrame& m = motion[j];
+    for (int c = 0; c < 2; ++c) {
+      m.theta[c] = amp(rng);
+      m.x[c] = 2.0 * amp(rng);
+      m.y[c] = 2.0 * amp(rng);
+      m.w_theta[c] = freq(rng);
+      m.w_x[c] = freq(rng);
+      m.w_y[c] = freq(rng);
+      m.ph_theta[c] = phase(rng);
+      m.ph_x[c] = phase(rng);
+      m.ph_y[c] = phase(rng);
+    }
+    m.origin_hat_x = g.x[j];
+    m.origin_hat_y = g.y[j];
+  }
+  auto frames_at = [&](double t) {
+    std::vector<FrameMotion> frames(g.nj);
+    for (int j = 0; j < g.nj; ++j) frames[j] = motion[j].at(t);
+    return frames;
+  };
+
+  solver.set_frames(frames_at(0.0));
+  FlowState state = solver.freestream_state();  // V = 0, rho = 1, p = 1/gamma everywhere
+  const double p_rest = rest.p_inf();
+  // The frames do move, and fast enough to matter: the largest |V_t| on the grid.
+  double vt_max = 0.0;
+  for (const FrameMotion& f : solver.frames()) {
+    vt_max = std::max(vt_max, std::hypot(f.vx, f.vy) + std::abs(f.omega) * 30.0);
+  }
+  EXPECT_GT(vt_max, 0.1);
+
+  FlowState now = state, before = state;
+  const double dt = 0.1;
+  double worst_velocity = 0.0, worst_density = 0.0, worst_pressure = 0.0;
+  for (int n = 1; n <= 200; ++n) {
+    const double t = n * dt;
+    solver.set_frames(frames_at(t));
+    state = now;
+    solver.step(state, now, n > 1 ? &before : nullptr, dt, 3, 15.0, n, t);
+    before = now;
+    now = state;
+  }
+  for (int i = 0; i < g.size(); ++i) {
+    const double* q = &state.q[4 * i];
+    const double p = 0.4 * (q[3] - 0.5 * (q[1] * q[1] + q[2] * q[2]) / q[0]);
+    worst_velocity = std::max(worst_velocity, std::hypot(q[1], q[2]) / q[0]);
+    worst_density = std::max(worst_density, std::abs(q[0] - 1.0));
+    worst_pressure = std::max(worst_pressure, std::abs(p - p_rest));
+  }
+  std::printf("after 200 steps (3 sub-iterations each, dt = %.2f): max |V| %.2e, "
+              "max |rho - 1| %.2e, max |p - p_inf| %.2e; max |V_t| ~ %.2f\n",
+              dt, worst_velocity, worst_density, worst_pressure, vt_max);
+  EXPECT_LT(worst_velocity, 1e-10);
+  EXPECT_LT(worst_density, 1e-10);
+  EXPECT_LT(worst_pressure, 1e-10);
+}
+
+}  // namespace
+}  // namespace aeroel::flow
