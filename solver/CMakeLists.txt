@@ -17,6 +17,7 @@ add_library(aeroel_solver
   flow/unsteady.cc
   aeroelastic/section_flow.cc
   aeroelastic/skin_frames.cc
+  aeroelastic/flexible_flow.cc
   aeroelastic/theodorsen.cc
   aeroelastic/flutter_search.cc
 )

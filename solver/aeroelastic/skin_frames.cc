@@ -14,11 +14,29 @@ std::vector<structure::SurfacePoint> attach_wall(const structure::FlexibleAirfoi
   return wall;
 }
 
+flow::FrameMotion flow_frame(const structure::ElementFrame& ef, const FlowScales& scales) {
+  const double L = scales.length, T = scales.time;
+  flow::FrameMotion f;
+  f.angle = ef.angle;
+  f.omega = ef.omega * T;
+  f.omega_dot = ef.omega_dot * T * T;
+  f.origin_hat_x = ef.origin_hat.x() / L;
+  f.origin_hat_y = ef.origin_hat.y() / L;
+  f.origin_x = ef.origin.x() / L;
+  f.origin_y = ef.origin.y() / L;
+  const auto v = f.to_frame(ef.velocity.x() * T / L, ef.velocity.y() * T / L);
+  const auto a = f.to_frame(ef.acceleration.x() * T * T / L, ef.acceleration.y() * T * T / L);
+  f.vx = v[0];
+  f.vy = v[1];
+  f.ax = a[0];
+  f.ay = a[1];
+  return f;
+}
+
 std::vector<flow::FrameMotion> line_frames(const structure::FlexibleAirfoil& skin,
                                            const structure::BeamState& state,
                                            const std::vector<structure::SurfacePoint>& wall,
                                            const FlowScales& scales) {
-  const double L = scales.length, T = scales.time;
   std::vector<flow::FrameMotion> frames(wall.size());
   // Lines on the same element share its frame: compute each element's once.
   std::vector<int> done(skin.model.elements.size(), -1);
@@ -28,22 +46,7 @@ std::vector<flow::FrameMotion> line_frames(const structure::FlexibleAirfoil& ski
       frames[j] = frames[done[e]];
       continue;
     }
-    const structure::ElementFrame ef = structure::element_frame(skin, state, e);
-    flow::FrameMotion f;
-    f.angle = ef.angle;
-    f.omega = ef.omega * T;
-    f.omega_dot = ef.omega_dot * T * T;
-    f.origin_hat_x = ef.origin_hat.x() / L;
-    f.origin_hat_y = ef.origin_hat.y() / L;
-    f.origin_x = ef.origin.x() / L;
-    f.origin_y = ef.origin.y() / L;
-    const auto v = f.to_frame(ef.velocity.x() * T / L, ef.velocity.y() * T / L);
-    const auto a = f.to_frame(ef.acceleration.x() * T * T / L, ef.acceleration.y() * T * T / L);
-    f.vx = v[0];
-    f.vy = v[1];
-    f.ax = a[0];
-    f.ay = a[1];
-    frames[j] = f;
+    frames[j] = flow_frame(structure::element_frame(skin, state, e), scales);
     done[e] = static_cast<int>(j);
   }
   return frames;

@@ -28,6 +28,9 @@ std::vector<structure::SurfacePoint> attach_wall(const structure::FlexibleAirfoi
                                                  const grid::StructuredGrid& grid,
                                                  const FlowScales& scales);
 
+// A skin element's frame in the flow's units and flow::FrameMotion's conventions.
+flow::FrameMotion flow_frame(const structure::ElementFrame& frame, const FlowScales& scales);
+
 // One flow frame per grid line j: the frame of the element under wall point j, in the flow's
 // units and in flow::FrameMotion's conventions (V_j and a_j in the frame's basis).
 std::vector<flow::FrameMotion> line_frames(const structure::FlexibleAirfoil& skin,

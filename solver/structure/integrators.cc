@@ -60,10 +60,14 @@ StepReport TrapezoidalIntegrator::step(BeamState& state, double dt) const {
 }
 
 StepReport IcecIntegrator::step(BeamState& state, double dt) const {
+  return step(state, dt, Eigen::VectorXd::Zero(mass_.size()));
+}
+
+StepReport IcecIntegrator::step(BeamState& state, double dt, const Eigen::VectorXd& held) const {
   const double t_next = state.t + dt;
   // Eq. (47): the external load enters at the midstep, so its work f_e^T dp is the energy
   // the discrete system receives.
-  const Eigen::VectorXd f_e_mid = applied_loads(model_, state.t + 0.5 * dt);
+  const Eigen::VectorXd f_e_mid = applied_loads(model_, state.t + 0.5 * dt) + held;
   const Eigen::VectorXd load_mid = f_e_mid + gravity_;
   const double c = 2.0 / (dt * dt);
   Eigen::VectorXd p_next = state.p + dt * state.v;

@@ -48,6 +48,11 @@ class IcecIntegrator : public IntegratorBase {
  public:
   using IntegratorBase::IntegratorBase;
   StepReport step(BeamState& state, double dt) const;
+  // The same step with `held` (a full DOF vector) added to the midstep load: a load the
+  // caller holds over the step, such as the fluid's pressure at t + dt/2 in the staggered
+  // coupling (notes sec. 6). Its work held^T dp joins external_work, so the energy balance
+  // stays exact.
+  StepReport step(BeamState& state, double dt, const Eigen::VectorXd& held) const;
 };
 
 // One output sample of a simulation.

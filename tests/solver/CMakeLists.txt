@@ -19,3 +19,4 @@ aeroel_test(theodorsen_test unit aeroelastic/theodorsen_test.cc LIBS aeroel_solv
 aeroel_test(flutter_search_test validation aeroelastic/flutter_search_test.cc LIBS aeroel_solver)
 aeroel_test(flexible_airfoil_test verification structure/flexible_airfoil_test.cc LIBS aeroel_solver)
 aeroel_test(skin_frames_test validation aeroelastic/skin_frames_test.cc LIBS aeroel_solver)
+aeroel_test(flexible_flow_test validation aeroelastic/flexible_flow_test.cc LIBS aeroel_solver)

@@ -83,6 +83,30 @@ TEST(Integrators, IcecClosesEnergyBalanceOnAFrame) {
   EXPECT_LT(worst / scale, 1e-9);
 }
 
+// A load held over each step (the coupling's fluid load) enters the balance like the nodal
+// loads: with a different held load every step, E - E0 equals the work of all loads to the
+// Newton tolerance (same bound as above).
+TEST(Integrators, IcecHeldLoadClosesTheEnergyBalance) {
+  BeamModel model = pushed_beam();
+  model.loads.clear();
+  const IcecIntegrator icec(model, NewtonOptions{});
+  BeamState s = rest_state(model);
+  const double e0 = energy(model, s).total();
+  double scale = 0.0, worst = 0.0;
+  for (int n = 0; n < 200; ++n) {
+    Eigen::VectorXd held = Eigen::VectorXd::Zero(model.dofs());
+    held[3 * 10] = 8.0 * std::cos(0.05 * n);  // a force and torque at the free end
+    held[3 * 10 + 2] = 40.0 * std::sin(0.03 * n);
+    icec.step(s, 0.05, held);
+    const Energy e = energy(model, s);
+    scale = std::max(scale, e.kinetic + e.strain);
+    worst = std::max(worst, std::abs(e.total() - e0 - s.external_work));
+  }
+  std::printf("held loads: max |E - E0 - W| / max E = %.2e (max E = %.3g)\n", worst / scale, scale);
+  EXPECT_GT(scale, 1.0);
+  EXPECT_LT(worst / scale, 1e-9);
+}
+
 TEST(Integrators, NewtonFailureNamesStepAndTime) {
   const BeamModel model = pushed_beam();
   SimulationOptions options;

@@ -1,0 +1,227 @@
+#include "solver/aeroelastic/flexible_flow.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "solver/structure/integrators.h"
+
+namespace aeroel::aeroelastic {
+
+namespace {
+
+using structure::BeamState;
+using structure::Vec2;
+
+Vec2 rotate(double angle, const Vec2& v) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
+}
+
+// Everything the fluid takes from one skin state: the lines' frames and their eq. (50) wall
+// offsets and offset rates (flow units).
+class FluidView {
+ public:
+  FluidView(const structure::FlexibleAirfoil& skin, const grid::StructuredGrid& grid,
+            const FlexibleFlowSettings& settings)
+      : skin_(skin), settings_(settings), wall_(attach_wall(skin, grid, settings.scales)),
+        dx_(grid.nj), dy_(grid.nj), dxd_(grid.nj), dyd_(grid.nj) {
+    // structure::pressure_loads takes the points in the skin chain's order (trailing edge,
+    // upper surface, ...); the O-grid's j may run the other way round.
+    const int nj = grid.nj;
+    auto arc = [&](const structure::SurfacePoint& sp) {
+      int c = 0;
+      while (skin.skin_elements[c] != sp.element) ++c;
+      return skin.skin_arc[c] + sp.s * (skin.skin_arc[c + 1] - skin.skin_arc[c]);
+    };
+    const bool reversed = arc(wall_[1]) > arc(wall_[nj - 1]);
+    for (int n = 0; n < nj; ++n) chain_.push_back(reversed ? (nj - n) % nj : n);
+    for (int j : chain_) chain_points_.push_back(wall_[j]);
+  }
+
+  const std::vector<structure::SurfacePoint>& wall() const { return wall_; }
+  // Wall point indices j in the skin chain's order, and the skin points in that order.
+  const std::vector<int>& chain() const { return chain_; }
+  const std::vector<structure::SurfacePoint>& chain_points() const { return chain_points_; }
+
+  std::vector<flow::FrameMotion> frames(const BeamState& s) const {
+    if (settings_.integrated) return line_frames(skin_, s, wall_, settings_.scales);
+    return std::vector<flow::FrameMotion>(wall_.size(), flow_frame(panel(s), settings_.scales));
+  }
+
+  // Sets the solver's frames and deformation for the skin state `s`.
+  void apply(flow::EulerSolver& solver, const BeamState& s, bool reframe, flow::FlowState* state) {
+    offsets(s, dx_, dy_);
+    // Offset rates: the derivative along the state's velocity, by central differences.
+    double vmax = 0.0;
+    for (int i = 0; i < s.v.size(); ++i) vmax = std::max(vmax, std::abs(s.v[i]));
+    std::fill(dxd_.begin(), dxd_.end(), 0.0);
+    std::fill(dyd_.begin(), dyd_.end(), 0.0);
+    if (vmax > 0.0) {
+      const double eps = 1e-6 * settings_.scales.length / vmax;
+      BeamState plus = s, minus = s;
+      plus.p += eps * s.v;
+      minus.p -= eps * s.v;
+      std::vector<double> xp(dx_.size()), yp(dx_.size()), xm(dx_.size()), ym(dx_.size());
+      offsets(plus, xp, yp);
+      offsets(minus, xm, ym);
+      const double to_flow = settings_.scales.time / (2.0 * eps);
+      for (std::size_t j = 0; j < dx_.size(); ++j) {
+        dxd_[j] = (xp[j] - xm[j]) * to_flow;
+        dyd_[j] = (yp[j] - ym[j]) * to_flow;
+      }
+    }
+    solver.set_deformation(dx_, dy_, dxd_, dyd_);
+    if (reframe) {
+      solver.reframe(*state, frames(s));
+    } else {
+      solver.set_frames(frames(s));
+    }
+  }
+
+ private:
+  // The shear panel's upper element: the rigid-body frame of the original method.
+  structure::ElementFrame panel(const BeamState& s) const {
+    return structure::element_frame(skin_, s, skin_.panel_elements[0]);
+  }
+
+  // Wall offsets in chords, each in its line's frame basis.
+  void offsets(const BeamState& s, std::vector<double>& dx, std::vector<double>& dy) const {
+    const double L = settings_.scales.length;
+    if (settings_.integrated) {
+      for (std::size_t j = 0; j < wall_.size(); ++j) {
+        const Vec2 o = structure::elastic_offset(skin_, s, wall_[j]);
+        dx[j] = o.x() / L;
+        dy[j] = o.y() / L;
+      }
+      return;
+    }
+    // Original method: the wall point's whole departure from the rigid-body position.
+    const structure::ElementFrame p = panel(s);
+    for (std::size_t j = 0; j < wall_.size(); ++j) {
+      const structure::SurfacePoint& sp = wall_[j];
+      const structure::ElementFrame ef = structure::element_frame(skin_, s, sp.element);
+      const auto& e = skin_.model.elements[sp.element];
+      const Vec2 x1 = skin_.model.nodes[e.node1], x2 = skin_.model.nodes[e.node2];
+      const Vec2 x = x1 + sp.s * (x2 - x1);
+      const Vec2 now = ef.origin + rotate(ef.angle, x - x1 + structure::elastic_offset(skin_, s, sp));
+      const Vec2 rigid = p.origin + rotate(p.angle, x - p.origin_hat);
+      const Vec2 o = rotate(-p.angle, now - rigid);
+      dx[j] = o.x() / L;
+      dy[j] = o.y() / L;
+    }
+  }
+
+  const structure::FlexibleAirfoil& skin_;
+  const FlexibleFlowSettings& settings_;
+  std::vector<structure::SurfacePoint> wall_, chain_points_;
+  std::vector<int> chain_;
+  std::vector<double> dx_, dy_, dxd_, dyd_;
+};
+
+}  // namespace
+
+FlexibleFlowResult simulate_flexible_flow(const grid::StructuredGrid& grid, double gamma,
+                                          const structure::FlexibleAirfoil& skin,
+                                          const BeamState& initial,
+                                          const flow::SteadySettings& numerics,
+                                          const FlexibleFlowSettings& settings,
+                                          const ProgressCallback& progress,
+                                          const FlexibleSampleCallback& on_sample) {
+  FlexibleFlowResult result;
+  const double dt = settings.dt, dt_flow = settings.dt / settings.scales.time;
+  const double L = settings.scales.length;
+  const double p_scale = settings.pressure_scale;
+  const double p_inside = settings.p_inside >= 0.0 ? settings.p_inside : p_scale / gamma;
+  const double q_inf = 0.5 * p_scale * settings.mach * settings.mach;
+  const double ca = std::cos(settings.alpha_flow_rad), sa = std::sin(settings.alpha_flow_rad);
+  const structure::IcecIntegrator icec(skin.model, structure::NewtonOptions{});
+  flow::EulerSolver solver(grid, flow::FlowConditions{settings.mach, settings.alpha_flow_rad, gamma},
+                           numerics);
+  FluidView view(skin, grid, settings);
+  const int nj = grid.nj;
+
+  // The fluid's load on the skin state `s` from the flow state `q`: nodal loads (structure
+  // units) and the coefficients.
+  std::vector<double> wall_p(nj);
+  flow::AeroCoefficients c;
+  auto loads = [&](const BeamState& s, const flow::FlowState& q) {
+    for (int n = 0; n < nj; ++n) {
+      const double* w = &q.q[4 * view.chain()[n]];
+      wall_p[n] = p_scale * (gamma - 1.0) * (w[3] - 0.5 * (w[1] * w[1] + w[2] * w[2]) / w[0]);
+    }
+    const Eigen::VectorXd f =
+        structure::pressure_loads(skin, s, view.chain_points(), wall_p, p_inside);
+    const int axis = skin.axis_node;
+    const Vec2 ea = skin.model.nodes[axis] + Vec2(s.p[3 * axis], s.p[3 * axis + 1]);
+    double fx = 0.0, fy = 0.0, mz = 0.0;
+    for (std::size_t n = 0; n < skin.model.nodes.size(); ++n) {
+      const Vec2 r = skin.model.nodes[n] + Vec2(s.p[3 * n], s.p[3 * n + 1]) - ea;
+      fx += f[3 * n];
+      fy += f[3 * n + 1];
+      mz += r.x() * f[3 * n + 1] - r.y() * f[3 * n] + f[3 * n + 2];
+    }
+    c.cl = (fy * ca - fx * sa) / (q_inf * L);
+    c.cd = (fx * ca + fy * sa) / (q_inf * L);
+    c.cm = -mz / (q_inf * L * L);  // nose up positive
+    return f;
+  };
+  auto record = [&](const BeamState& s) {
+    const int axis = skin.axis_node;
+    const structure::Energy e = structure::energy(skin.model, s);
+    const FlexibleFlowSample sample{static_cast<int>(s.step), s.t,
+                                    -s.p[3 * axis + 2] * 180.0 / std::numbers::pi,
+                                    -s.p[3 * axis + 1] / L, c.cl, c.cm, e.kinetic + e.strain,
+                                    s.external_work};
+    result.samples.push_back(sample);
+    if (on_sample) on_sample(sample, s);
+  };
+  auto predict = [&](const BeamState& s) {
+    BeamState p = s;
+    p.p = s.p + 0.5 * dt * s.v;
+    p.v = s.v + 0.5 * dt * s.a;
+    p.t = s.t + 0.5 * dt;
+    return p;
+  };
+
+  // Steady flow about the skin held where it starts, then released.
+  BeamState s = initial;
+  BeamState held = s;
+  held.v.setZero();
+  held.a.setZero();
+  flow::FlowState now;
+  view.apply(solver, held, false, nullptr);
+  now = solver.freestream_state();
+  result.initial = solver.solve(now);
+  loads(s, now);
+  record(s);
+  view.apply(solver, s, true, &now);
+
+  // First fluid half step [0, dt/2] about the skin predicted at dt/2.
+  BeamState mid = predict(s);
+  flow::FlowState before, next;
+  view.apply(solver, mid, false, nullptr);
+  solver.step(next, now, nullptr, 0.5 * dt_flow, settings.subiterations, settings.pseudo_dt_ref,
+              0, 0.5 * dt_flow);
+  std::swap(now, next);
+  bool have_before = false;
+  Eigen::VectorXd f = loads(mid, now);
+  for (int n = 0; n < settings.steps; ++n) {
+    icec.step(s, dt, f);  // the load of t^(n+1/2), held
+    record(s);
+    if (progress && !progress(Progress{n + 1, settings.steps, s.t})) throw Cancelled(n + 1);
+    if (n + 1 == settings.steps) break;
+    mid = predict(s);
+    view.apply(solver, mid, false, nullptr);
+    solver.step(next, now, have_before ? &before : nullptr, dt_flow, settings.subiterations,
+                settings.pseudo_dt_ref, n + 1, mid.t / settings.scales.time);
+    std::swap(before, now);
+    std::swap(now, next);
+    have_before = true;
+    f = loads(mid, now);
+  }
+  result.final_state = s;
+  return result;
+}
+
+}  // namespace aeroel::aeroelastic

@@ -1,0 +1,74 @@
+// The flexible airfoil in the flow (paper sec. IV and VII): the skin of
+// structure/flexible_airfoil.h integrated by ICEC, the Euler solver with every grid line on
+// the frame of the skin element under its wall point (skin_frames.h) and the element's small
+// elastic offset moving its points by eq. (50) (the integrated corotational approach), or, as
+// an option, Lin's original method: every line on the rigid-body frame of the shear panel and
+// the whole deformation in eq. (50).
+//
+// Coupling: the improved serial staggered scheme of section_flow.h. The fluid lives at
+// t^(n+1/2), about the skin predicted there (p + dt/2 v, v + dt/2 a); the structure steps
+// t^n -> t^(n+1) by ICEC with the pressure load of the fluid at t^(n+1/2), computed on the
+// predicted skin and held over the step, so the structure's energy change equals the work
+// of the loads it received (IcecIntegrator::step with a held load).
+//
+// Known: with the integrated method a stiff skin's undamped high-frequency vibration gives
+// neighbouring lines' frames angular rates that differ by up to 100% of the rigid rate, and
+// the run diverges at the trailing edge (flexible_flow_test); the original method holds.
+//
+// Units: the structure's (flexible_airfoil.h); FlowScales converts lengths and times, and
+// pressure_scale = rho_inf a_inf^2 in structure units converts the flow's pressures.
+// Coefficients are on q_inf = pressure_scale M^2 / 2 and the chord; C_m about the elastic
+// axis, nose up; alpha is the panel's rotation, nose up; h the elastic axis' drop, in chords.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "solver/aeroelastic/skin_frames.h"
+#include "solver/flow/euler_solver.h"
+#include "solver/run_control.h"
+#include "solver/structure/flexible_airfoil.h"
+
+namespace aeroel::aeroelastic {
+
+struct FlexibleFlowSettings {
+  double mach = 0.8;
+  double alpha_flow_rad = 0.0;  // inertial freestream incidence (the skin starts undeformed)
+  FlowScales scales;
+  double pressure_scale = 1.0;      // rho_inf a_inf^2, structure units
+  double p_inside = -1.0;           // structure units; negative: the freestream pressure
+  double dt = 0.0;                  // structure time step, structure units
+  int steps = 100;
+  int subiterations = 30;
+  double pseudo_dt_ref = 15.0;
+  bool integrated = true;  // false: the original method
+};
+
+struct FlexibleFlowSample {
+  int step;
+  double t;          // structure units
+  double alpha_deg;  // panel rotation, nose up
+  double h_over_c;   // elastic axis displacement, positive down
+  double cl, cm;
+  double energy;  // structure: kinetic + strain
+  double work;    // of the loads it received since t = 0
+};
+
+struct FlexibleFlowResult {
+  std::vector<FlexibleFlowSample> samples;
+  flow::SteadyResult initial;
+  structure::BeamState final_state;
+};
+
+using FlexibleSampleCallback = std::function<void(const FlexibleFlowSample&,
+                                                  const structure::BeamState&)>;
+
+FlexibleFlowResult simulate_flexible_flow(const grid::StructuredGrid& grid, double gamma,
+                                          const structure::FlexibleAirfoil& skin,
+                                          const structure::BeamState& initial,
+                                          const flow::SteadySettings& numerics,
+                                          const FlexibleFlowSettings& settings,
+                                          const ProgressCallback& progress = {},
+                                          const FlexibleSampleCallback& on_sample = {});
+
+}  // namespace aeroel::aeroelastic
