@@ -45,7 +45,7 @@ TEST(FlexibleFlow, StiffSkinIsTheTypicalSection) {
   // diverges at the trailing edge at t = 13 (step 53): the stiff skin's undamped
   // high-frequency vibration gives neighbouring elements angular rates that differ by up to
   // 100% of the rigid rate, and their lines' transformation velocities then differ by
-  // d_omega x r, largest at the 30-chord far field (docs/moving-frames.md).
+  // d_omega x r, largest at the 20-chord far field (docs/moving-frames.md).
   fs.integrated = false;
   const structure::BeamState released = structure::rigid_body_state(skin, -5.0 * kDeg, {0, 0});
   const FlexibleFlowResult flex =

@@ -101,7 +101,8 @@ TEST(MultipleFrames, FluidAtRestStaysAtRestWithAFramePerLine) {
   // The frames do move, and fast enough to matter: the largest |V_t| on the grid.
   double vt_max = 0.0;
   for (const FrameMotion& f : solver.frames()) {
-    vt_max = std::max(vt_max, std::hypot(f.vx, f.vy) + std::abs(f.omega) * 30.0);
+    // The far field is ~20 chords out.
+    vt_max = std::max(vt_max, std::hypot(f.vx, f.vy) + std::abs(f.omega) * 20.0);
   }
   EXPECT_GT(vt_max, 0.1);
 
