@@ -122,11 +122,14 @@ double third_cycle_change(int which) {
 
 TEST(Unsteady, AgardCt3IsPeriodicByTheThirdCycle) { EXPECT_LT(third_cycle_change(3), 0.005); }
 
-// Fails: 0.85%. The transonic case starts far from its periodic orbit (C_l lags alpha by
+// Fails: 0.80%. The transonic case starts far from its periodic orbit (C_l lags alpha by
 // 21 deg, while the steady start has C_l(0) = 0), and the transient decays by a factor of
-// about 8 per cycle: amplitudes 0.3685, 0.3431, 0.3402, 0.3396 over four cycles, the same
-// with 60 sub-iterations or 360 steps per cycle. The change is 0.17% by the fourth cycle.
-// Disabled so that the suite stays green; the moving-frames issue records it as unmet.
+// about 8 per cycle (amplitudes 0.37200, 0.34876, 0.34596). It depends on the far field:
+// at 40, 60, 80 chords the change is 0.34%, 0.18%, 0.39% and the amplitude 0.3664, 0.3609,
+// 0.3612 (0.3460 at the default 20), but the antisymmetry measure below grows with the far
+// field, 0.0078, 0.0087, 0.0101, 0.0124 (bound 0.01; twice the mean C_l of ~0.0044 that
+// alpha_m = 0.016 deg gives is most of it), README. Disabled so that the suite stays green; the moving-frames issue
+// records it as unmet.
 TEST(Unsteady, DISABLED_AgardCt5IsPeriodicByTheThirdCycle) { EXPECT_LT(third_cycle_change(5), 0.005); }
 
 TEST(Unsteady, SymmetricPitchAboutZeroGivesAnAntisymmetricLoop) {
