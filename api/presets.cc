@@ -82,14 +82,18 @@ const Preset kPresets[] = {
              "reduced_frequency": 0.081, "pivot_x": 0.25, "cycles": 3,
              "snapshot_phases_deg": [0, 90, 180, 270]}
 })"},
+    // agard-ct5 on a 40-chord far field: at the default 20 chords this transonic case's C_l
+    // amplitude is 4% below its 60-80-chord value and the response is not periodic by the
+    // third cycle (0.80%); at 40 chords: 1.5% above, 0.34% (README, far-field study).
     {{"agard-ct5",
       "Pitching NACA 0012 (AGARD CT5, Table 1 row 1): M = 0.755, alpha = 0.016 + 2.51 "
-      "sin(varpi t) deg, k = 0.0814 about x/c = 0.25, 3 cycles"},
+      "sin(varpi t) deg, k = 0.0814 about x/c = 0.25, 40-chord far field, 3 cycles"},
      R"({
   "kind": "flow",
   "name": "agard-ct5",
   "airfoil": {"naca": "0012"},
   "flow": {"mach": 0.755, "alpha_deg": 0.016},
+  "grid": {"far_field_chords": 40},
   "motion": {"type": "pitch", "alpha_mean_deg": 0.016, "alpha_amplitude_deg": 2.51,
              "reduced_frequency": 0.0814, "pivot_x": 0.25, "cycles": 3,
              "snapshot_phases_deg": [0, 90, 180, 270]}

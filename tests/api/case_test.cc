@@ -407,10 +407,11 @@ TEST(PresetTest, EveryPresetValidates) {
 TEST(PresetTest, PitchingPresetsMatchTable1) {
   struct Row {
     const char* name;
-    double mach, alpha_mean_deg, alpha_amplitude_deg, k;
+    double mach, alpha_mean_deg, alpha_amplitude_deg, k, far_field_chords;
   };
-  for (const Row& row : {Row{"agard-ct3", 0.6, 4.86, 2.44, 0.081},
-                         Row{"agard-ct5", 0.755, 0.016, 2.51, 0.0814}}) {
+  // Far fields: the default 20 chords, and 40 for the transonic ct5 (unsteady_test runs it).
+  for (const Row& row : {Row{"agard-ct3", 0.6, 4.86, 2.44, 0.081, 20.0},
+                         Row{"agard-ct5", 0.755, 0.016, 2.51, 0.0814, 40.0}}) {
     SCOPED_TRACE(row.name);
     const Result<Case> parsed = parse_case(preset(row.name).value());
     ASSERT_TRUE(parsed.ok()) << to_string(parsed.errors().front());
@@ -426,6 +427,7 @@ TEST(PresetTest, PitchingPresetsMatchTable1) {
     EXPECT_EQ(c.settings.moment_x, 0.25);  // C_m about the pivot
     EXPECT_EQ(c.grid.nj, 148);
     EXPECT_EQ(c.grid.nk, 51);
+    EXPECT_EQ(c.grid.far_field_radius, row.far_field_chords);
     EXPECT_EQ(c.unsteady.cycles, 3);
     const long n = flow::UnsteadySettings{}.steps_per_cycle;  // the solver's default
     EXPECT_EQ(c.unsteady.steps_per_cycle, n);
