@@ -17,6 +17,8 @@ add_library(aeroel_api
   flow_results.cc
   aeroelastic_case.cc
   aeroelastic_results.cc
+  flexible_case.cc
+  flexible_results.cc
   structure_results.cc
   ${CMAKE_CURRENT_BINARY_DIR}/case_schema.cc
 )

@@ -28,8 +28,6 @@ Json theodorsen_reference(const AeroelasticCase& c) {
               {"reduced_frequency", p.reduced_frequency}};
 }
 
-namespace {
-
 Json response_json(const aeroelastic::ResponseAnalysis& r) {
   return Json{{"frequency", r.frequency},
               {"growth_rate", r.growth_rate},
@@ -40,8 +38,6 @@ Json response_json(const aeroelastic::ResponseAnalysis& r) {
               {"window", {r.window_start, r.window_end}},
               {"peaks", r.peaks}};
 }
-
-}  // namespace
 
 Json response_summary(const AeroelasticCase& c, const aeroelastic::SectionFlowResult& result,
                       double wall_time_s) {

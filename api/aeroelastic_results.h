@@ -14,6 +14,10 @@ namespace aeroel::api {
 std::string response_series_header();
 std::string response_series_row(const aeroelastic::SectionFlowSample& s);
 
+// The envelope analysis of alpha(t) (section_flow.h) as summary.json keys: frequency,
+// growth_rate, classification, lco_amplitude_deg, hit_alpha_limit, window, peaks.
+Json response_json(const aeroelastic::ResponseAnalysis& r);
+
 // The linear (Theodorsen, incompressible) flutter point of the case's section, for reference.
 Json theodorsen_reference(const AeroelasticCase& c);
 

@@ -27,6 +27,8 @@ const KindEntry kKinds[] = {
      [](const Json& d) { return parse_kind<AeroelasticCase>(d, parse_aeroelastic_case); }},
     {FlutterSearchCase::kind,
      [](const Json& d) { return parse_kind<FlutterSearchCase>(d, parse_flutter_search_case); }},
+    {FlexibleCase::kind,
+     [](const Json& d) { return parse_kind<FlexibleCase>(d, parse_flexible_case); }},
 };
 
 std::string valid_kinds_rule() {

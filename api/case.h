@@ -1,7 +1,7 @@
 // A case file: a JSON object whose "kind" picks the parser of one case kind.
 //
 // Each kind lives in its own file (structure_case.h, flow_case.h, aeroelastic_case.h for
-// "aeroelastic" and "flutter_search"). Adding one means that file, its alternative in
+// "aeroelastic" and "flutter_search", flexible_case.h). Adding one means that file, its alternative in
 // CaseBody and its line in the kind table of case.cc.
 #pragma once
 
@@ -12,19 +12,21 @@
 
 #include "api/aeroelastic_case.h"
 #include "api/errors.h"
+#include "api/flexible_case.h"
 #include "api/flow_case.h"
 #include "api/structure_case.h"
 
 namespace aeroel::api {
 
-using CaseBody = std::variant<StructureCase, FlowCase, AeroelasticCase, FlutterSearchCase>;
+using CaseBody =
+    std::variant<StructureCase, FlowCase, AeroelasticCase, FlutterSearchCase, FlexibleCase>;
 
 struct Case {
   CaseBody body;
 
   std::string_view kind() const;
   // The unit of the kind's simulated time: "s" (structure), "c/a_inf" (flow, aeroelastic,
-  // flutter_search).
+  // flutter_search, flexible).
   std::string_view time_unit() const;
   const std::string& name() const;
   // The case with every default written out: re-parsing it gives the same case.

@@ -138,6 +138,117 @@ const Preset kPresets[] = {
   "time": {"periods": 10},
   "search": {"u_star_min": 4, "u_star_max": 8, "tolerance": 0.05, "max_runs": 12}
 })"},
+    // The flexible airfoil of paper sec. VII in the units of api/flexible_case.h (in, lbm, s;
+    // E = 1e5 psi = 3.861e7 lbm/(in s^2)); Lin's original coupling, because the integrated
+    // one diverges at the first coupled step on these loads (docs/flexible-airfoil.md).
+    // flexible-fixed-a5's steady start ramps its time step over 300 iterations: with the
+    // default 50 the M 0.8, 5 deg flow diverges at the trailing edge (iteration 115).
+    {{"flexible-fixed-a0",
+      "Flexible NACA 0012 skin held as a body by stiff springs (paper sec. VII.A, Fig. 19): "
+      "M = 0.8, alpha = 0 deg, U = 7.96 in/s, steady flow then the transient deformation, 0.5 s"},
+     R"({
+  "kind": "flexible",
+  "name": "flexible-fixed-a0",
+  "airfoil": {"naca": "0012"},
+  "structure": {"type": "flexible", "skin_elements": 64, "chord_in": 1, "skin_thickness_in": 0.01,
+                "youngs_modulus_psi": 1e5, "skin_mass_lbm_per_in": 1,
+                "k_alpha_lbm_in_per_s2": 1e6, "k_h_lbm_per_in_s2": 1e6, "k_s_lbm_per_in_s2": 1e6,
+                "elastic_axis": 0.25, "alpha0_deg": 0},
+  "flow": {"mach": 0.8, "alpha_deg": 0, "speed_in_per_s": 7.96, "rho_inf_lbm_per_in3": 1},
+  "coupling": {"method": "original"},
+  "time": {"dt_s": 0.002, "t_end_s": 0.5}
+})"},
+    {{"flexible-fixed-a5",
+      "Flexible NACA 0012 skin held as a body by stiff springs (paper sec. VII.A, Fig. 20-21): "
+      "M = 0.8, alpha = 5 deg, U = 7.96 in/s, steady flow then the transient deformation, 0.5 s"},
+     R"({
+  "kind": "flexible",
+  "name": "flexible-fixed-a5",
+  "airfoil": {"naca": "0012"},
+  "structure": {"type": "flexible", "skin_elements": 64, "chord_in": 1, "skin_thickness_in": 0.01,
+                "youngs_modulus_psi": 1e5, "skin_mass_lbm_per_in": 1,
+                "k_alpha_lbm_in_per_s2": 1e6, "k_h_lbm_per_in_s2": 1e6, "k_s_lbm_per_in_s2": 1e6,
+                "elastic_axis": 0.25, "alpha0_deg": 0},
+  "flow": {"mach": 0.8, "alpha_deg": 5, "speed_in_per_s": 7.96, "rho_inf_lbm_per_in3": 1},
+  "coupling": {"method": "original"},
+  "time": {"dt_s": 0.002, "t_end_s": 0.5},
+  "numerics": {"startup_iterations": 300}
+})"},
+    {{"flexible-pp-u1.19",
+      "Flexible NACA 0012 on pitch/plunge springs released from 1.15 deg (paper sec. VII.B, "
+      "Fig. 22-25): K_alpha = 37.167, K_h = 253.3, M = 0.8, U* = 1.19, 20 pitch periods"},
+     R"({
+  "kind": "flexible",
+  "name": "flexible-pp-u1.19",
+  "airfoil": {"naca": "0012"},
+  "structure": {"type": "flexible", "skin_elements": 64, "chord_in": 1, "skin_thickness_in": 0.01,
+                "youngs_modulus_psi": 1e5, "skin_mass_lbm_per_in": 1,
+                "k_alpha_lbm_in_per_s2": 37.167, "k_h_lbm_per_in_s2": 253.3,
+                "k_s_lbm_per_in_s2": 1e6, "elastic_axis": 0.25, "alpha0_deg": 1.15},
+  "flow": {"mach": 0.8, "alpha_deg": 0, "u_star": 1.19, "rho_inf_lbm_per_in3": 1},
+  "coupling": {"method": "original"},
+  "time": {"steps_per_period": 100, "periods": 20}
+})"},
+    {{"flexible-pp-u1.81",
+      "Flexible NACA 0012 on pitch/plunge springs released from 1.15 deg (paper sec. VII.B, "
+      "Fig. 22-25): K_alpha = 37.167, K_h = 253.3, M = 0.8, U* = 1.81, 20 pitch periods"},
+     R"({
+  "kind": "flexible",
+  "name": "flexible-pp-u1.81",
+  "airfoil": {"naca": "0012"},
+  "structure": {"type": "flexible", "skin_elements": 64, "chord_in": 1, "skin_thickness_in": 0.01,
+                "youngs_modulus_psi": 1e5, "skin_mass_lbm_per_in": 1,
+                "k_alpha_lbm_in_per_s2": 37.167, "k_h_lbm_per_in_s2": 253.3,
+                "k_s_lbm_per_in_s2": 1e6, "elastic_axis": 0.25, "alpha0_deg": 1.15},
+  "flow": {"mach": 0.8, "alpha_deg": 0, "u_star": 1.81, "rho_inf_lbm_per_in3": 1},
+  "coupling": {"method": "original"},
+  "time": {"steps_per_period": 100, "periods": 20}
+})"},
+    {{"flexible-pp-u2.42",
+      "Flexible NACA 0012 on pitch/plunge springs released from 1.15 deg (paper sec. VII.B, "
+      "Fig. 22-25): K_alpha = 37.167, K_h = 253.3, M = 0.8, U* = 2.42, 20 pitch periods"},
+     R"({
+  "kind": "flexible",
+  "name": "flexible-pp-u2.42",
+  "airfoil": {"naca": "0012"},
+  "structure": {"type": "flexible", "skin_elements": 64, "chord_in": 1, "skin_thickness_in": 0.01,
+                "youngs_modulus_psi": 1e5, "skin_mass_lbm_per_in": 1,
+                "k_alpha_lbm_in_per_s2": 37.167, "k_h_lbm_per_in_s2": 253.3,
+                "k_s_lbm_per_in_s2": 1e6, "elastic_axis": 0.25, "alpha0_deg": 1.15},
+  "flow": {"mach": 0.8, "alpha_deg": 0, "u_star": 2.42, "rho_inf_lbm_per_in3": 1},
+  "coupling": {"method": "original"},
+  "time": {"steps_per_period": 100, "periods": 20}
+})"},
+    {{"flexible-pp-u2.51",
+      "Flexible NACA 0012 on pitch/plunge springs released from 1.15 deg (paper sec. VII.B, "
+      "Fig. 22-25): K_alpha = 37.167, K_h = 253.3, M = 0.8, U* = 2.51, 20 pitch periods"},
+     R"({
+  "kind": "flexible",
+  "name": "flexible-pp-u2.51",
+  "airfoil": {"naca": "0012"},
+  "structure": {"type": "flexible", "skin_elements": 64, "chord_in": 1, "skin_thickness_in": 0.01,
+                "youngs_modulus_psi": 1e5, "skin_mass_lbm_per_in": 1,
+                "k_alpha_lbm_in_per_s2": 37.167, "k_h_lbm_per_in_s2": 253.3,
+                "k_s_lbm_per_in_s2": 1e6, "elastic_axis": 0.25, "alpha0_deg": 1.15},
+  "flow": {"mach": 0.8, "alpha_deg": 0, "u_star": 2.51, "rho_inf_lbm_per_in3": 1},
+  "coupling": {"method": "original"},
+  "time": {"steps_per_period": 100, "periods": 20}
+})"},
+    {{"flexible-pp-u2.42-d10",
+      "Flexible NACA 0012 on pitch/plunge springs released from 10 deg (paper sec. VII.B, "
+      "Fig. 22-26): K_alpha = 37.167, K_h = 253.3, M = 0.8, U* = 2.42, 20 pitch periods"},
+     R"({
+  "kind": "flexible",
+  "name": "flexible-pp-u2.42-d10",
+  "airfoil": {"naca": "0012"},
+  "structure": {"type": "flexible", "skin_elements": 64, "chord_in": 1, "skin_thickness_in": 0.01,
+                "youngs_modulus_psi": 1e5, "skin_mass_lbm_per_in": 1,
+                "k_alpha_lbm_in_per_s2": 37.167, "k_h_lbm_per_in_s2": 253.3,
+                "k_s_lbm_per_in_s2": 1e6, "elastic_axis": 0.25, "alpha0_deg": 10},
+  "flow": {"mach": 0.8, "alpha_deg": 0, "u_star": 2.42, "rho_inf_lbm_per_in3": 1},
+  "coupling": {"method": "original"},
+  "time": {"steps_per_period": 100, "periods": 20}
+})"},
 };
 
 }  // namespace

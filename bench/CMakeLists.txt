@@ -22,3 +22,8 @@ target_link_libraries(bench_aeroelastic PRIVATE aeroel_solver)
 # yet (README, "The steady Euler solver").
 add_executable(grid_convergence grid_convergence.cc)
 target_link_libraries(grid_convergence PRIVATE aeroel_solver)
+
+# Not under ctest (about a minute): the flexible step against the rigid one (README,
+# "The flexible airfoil").
+add_executable(bench_flexible bench_flexible.cc)
+target_link_libraries(bench_flexible PRIVATE aeroel_api)

@@ -8,6 +8,7 @@ add_library(aeroel_cli
   run_structure.cc
   run_flow.cc
   run_aeroelastic.cc
+  run_flexible.cc
   runner.cc
 )
 target_link_libraries(aeroel_cli PUBLIC aeroel_api)

@@ -179,6 +179,9 @@ CaseSize size_of(const api::Case& c) {
           return {body.base.steps() * body.search.max_runs,
                   static_cast<long>(body.base.grid.nj) * body.base.grid.nk, "search.max_runs",
                   body.search.max_runs, "grid.points_around"};
+        } else if constexpr (std::is_same_v<Body, api::FlexibleCase>) {
+          return {body.steps, static_cast<long>(body.grid.nj) * body.grid.nk, "time",
+                  static_cast<double>(body.steps), "grid.points_around"};
         } else {
           static_assert(sizeof(Body) == 0, "size_of: a case kind has no limits");
         }

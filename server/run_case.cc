@@ -104,6 +104,25 @@ void print_headline(std::ostream& out, const std::filesystem::path& dir, const a
         << format_g(s["frequency"].get<double>(), "%.4g") << " rad per c/a_inf\n";
     return;
   }
+  if (s["kind"] == "flexible") {
+    out << s["structure_type"].get<std::string>() << " airfoil";
+    if (s["method"].is_string()) out << " (" << s["method"].get<std::string>() << " method)";
+    out << ", U* " << format_g(s["u_star"].get<double>(), "%.4g") << ", steps "
+        << s["steps"].get<long>() << ", wall time "
+        << format_g(s["wall_time_s"].get<double>(), "%.3g") << " s: "
+        << s["classification"].get<std::string>() << ", sigma "
+        << format_g(s["growth_rate"].get<double>(), "%.4g") << " per c/a_inf";
+    if (s["lco_amplitude_deg"].is_number()) {
+      out << ", LCO amplitude " << format_g(s["lco_amplitude_deg"].get<double>(), "%.3g") << " deg";
+    }
+    out << "\n";
+    if (s.contains("deflection")) {
+      out << "mean outward skin deflection at the end: upper "
+          << format_g(s["deflection"]["upper_final"].get<double>(), "%.3g") << ", lower "
+          << format_g(s["deflection"]["lower_final"].get<double>(), "%.3g") << " chords\n";
+    }
+    return;
+  }
   if (s["kind"] == "flutter_search") {
     out << s["runs"].size() << " runs, wall time "
         << format_g(s["wall_time_s"].get<double>(), "%.3g") << " s: ";

@@ -5,6 +5,7 @@
 #include <type_traits>
 
 #include "server/run_aeroelastic.h"
+#include "server/run_flexible.h"
 #include "server/run_flow.h"
 #include "server/run_structure.h"
 
@@ -22,6 +23,8 @@ RunOutcome run(const api::Case& c, RunSink& sink) {
           return run_aeroelastic(body, sink);
         } else if constexpr (std::is_same_v<Body, api::FlutterSearchCase>) {
           return run_flutter_search(body, sink);
+        } else if constexpr (std::is_same_v<Body, api::FlexibleCase>) {
+          return run_flexible(body, sink);
         } else {
           static_assert(sizeof(Body) == 0, "run: a case kind has no runner");
         }

@@ -206,10 +206,15 @@ FlexibleFlowResult simulate_flexible_flow(const grid::StructuredGrid& grid, doub
   std::swap(now, next);
   bool have_before = false;
   Eigen::VectorXd f = loads(mid, now);
+  bool hit_limit = false;
   for (int n = 0; n < settings.steps; ++n) {
     icec.step(s, dt, f);  // the load of t^(n+1/2), held
     record(s);
     if (progress && !progress(Progress{n + 1, settings.steps, s.t})) throw Cancelled(n + 1);
+    if (std::abs(result.samples.back().alpha_deg) > settings.alpha_limit_deg) {
+      hit_limit = true;
+      break;
+    }
     if (n + 1 == settings.steps) break;
     mid = predict(s);
     view.apply(solver, mid, false, nullptr);
@@ -221,6 +226,12 @@ FlexibleFlowResult simulate_flexible_flow(const grid::StructuredGrid& grid, doub
     f = loads(mid, now);
   }
   result.final_state = s;
+  std::vector<double> t_flow, alpha;
+  for (const FlexibleFlowSample& sample : result.samples) {
+    t_flow.push_back(sample.t / settings.scales.time);
+    alpha.push_back(sample.alpha_deg);
+  }
+  result.response = analyze_response(t_flow, alpha, hit_limit);
   return result;
 }
 

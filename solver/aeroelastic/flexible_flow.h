@@ -24,6 +24,7 @@
 #include <functional>
 #include <vector>
 
+#include "solver/aeroelastic/section_flow.h"
 #include "solver/aeroelastic/skin_frames.h"
 #include "solver/flow/euler_solver.h"
 #include "solver/run_control.h"
@@ -42,6 +43,9 @@ struct FlexibleFlowSettings {
   int subiterations = 30;
   double pseudo_dt_ref = 15.0;
   bool integrated = true;  // false: the original method
+  // As SectionFlowSettings::alpha_limit_deg: the run stops, classified divergent, when the
+  // panel's |alpha| exceeds it.
+  double alpha_limit_deg = 15.0;
 };
 
 struct FlexibleFlowSample {
@@ -58,6 +62,8 @@ struct FlexibleFlowResult {
   std::vector<FlexibleFlowSample> samples;
   flow::SteadyResult initial;
   structure::BeamState final_state;
+  // analyze_response of the panel's alpha against t in c/a_inf (section_flow.h).
+  ResponseAnalysis response;
 };
 
 using FlexibleSampleCallback = std::function<void(const FlexibleFlowSample&,

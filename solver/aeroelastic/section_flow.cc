@@ -173,11 +173,16 @@ ResponseAnalysis analyze_response(const std::vector<double>& t, const std::vecto
   const double half_period = (peak_t.back() - peak_t.front()) / (r.peaks - 1);
   r.frequency = std::numbers::pi / half_period;
   const double per_period = r.growth_rate * 2.0 * half_period;
-  if (std::abs(per_period) < 0.01) {
+  double sum = 0.0;
+  for (double v : peak_v) sum += v;
+  // What is left of a response decayed below 1% of its release (on the flexible skin, its
+  // high-frequency vibration) is no limit cycle, whatever the fitted rate says.
+  const bool decayed = sum / r.peaks < 0.01 * std::abs(alpha_deg.front() - mean);
+  if (std::abs(per_period) < 0.01 && !decayed) {
     r.classification = "limit_cycle";
-    double sum = 0.0;
-    for (double v : peak_v) sum += v;
     r.lco_amplitude_deg = sum / r.peaks;
+  } else if (decayed) {
+    r.classification = "damped";
   } else {
     r.classification = r.growth_rate < 0.0 ? "damped" : "divergent";
   }

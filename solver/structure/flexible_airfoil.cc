@@ -273,4 +273,47 @@ Vec2 elastic_offset(const FlexibleAirfoil& airfoil, const BeamState& state, Surf
   return point.s * kin.local[0] * e0 + w * perp(e0);
 }
 
+std::vector<Vec2> rigid_body_positions(const FlexibleAirfoil& airfoil, const BeamState& state) {
+  const ElementFrame panel = element_frame(airfoil, state, airfoil.panel_elements[0]);
+  const Eigen::Rotation2Dd turn(panel.angle);
+  std::vector<Vec2> rigid;
+  rigid.reserve(airfoil.skin_nodes.size());
+  for (int node : airfoil.skin_nodes) {
+    rigid.push_back(panel.origin + turn * (airfoil.model.nodes[node] - panel.origin_hat));
+  }
+  return rigid;
+}
+
+SurfaceDeflection mean_normal_deflection(const FlexibleAirfoil& airfoil, const BeamState& state) {
+  const std::vector<Vec2> rigid = rigid_body_positions(airfoil, state);
+  const Eigen::Rotation2Dd turn(element_frame(airfoil, state, airfoil.panel_elements[0]).angle);
+  const int n = static_cast<int>(airfoil.skin_nodes.size());
+  const double chord = airfoil.settings.chord;
+  double x_le = airfoil.model.nodes[airfoil.skin_nodes[0]].x();
+  for (int node : airfoil.skin_nodes) x_le = std::min(x_le, airfoil.model.nodes[node].x());
+  SurfaceDeflection mean;
+  int upper = 0, lower = 0;
+  for (int i = 0; i < n; ++i) {
+    const int node = airfoil.skin_nodes[i];
+    const Vec2& x0 = airfoil.model.nodes[node];
+    const double x_over_c = (x0.x() - x_le) / chord;
+    if (x_over_c <= 0.02 || x_over_c >= 0.98) continue;
+    // The chain runs anticlockwise: the outward normal is the tangent turned by -90 degrees.
+    const Vec2 t = airfoil.model.nodes[airfoil.skin_nodes[(i + 1) % n]] -
+                   airfoil.model.nodes[airfoil.skin_nodes[(i + n - 1) % n]];
+    const Vec2 normal = turn * Vec2(t.y(), -t.x()).normalized();
+    const double d = (x0 + state.p.segment<2>(3 * node) - rigid[i]).dot(normal);
+    if (x0.y() > 0.0) {
+      mean.upper += d;
+      ++upper;
+    } else {
+      mean.lower += d;
+      ++lower;
+    }
+  }
+  if (upper) mean.upper /= upper;
+  if (lower) mean.lower /= lower;
+  return mean;
+}
+
 }  // namespace aeroel::structure

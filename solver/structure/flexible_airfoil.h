@@ -138,4 +138,19 @@ ElementFrame element_frame(const FlexibleAirfoil& airfoil, const BeamState& stat
 // projection.
 Vec2 elastic_offset(const FlexibleAirfoil& airfoil, const BeamState& state, SurfacePoint point);
 
+// Where the rigid-body motion of the shear panel (the upper panel element's corotated frame,
+// the airfoil's alpha and h) alone would carry each skin node, in chain order: the current
+// positions minus these are the elastic deformation of paper Fig. 19-21 and 24-25.
+std::vector<Vec2> rigid_body_positions(const FlexibleAirfoil& airfoil, const BeamState& state);
+
+// The mean elastic displacement along the outward normal of the upper and of the lower
+// skin (paper Fig. 19-20: a surface "distends" when positive), over the skin nodes with
+// 0.02 < x/c < 0.98 of the undeformed airfoil; the displacement is the node's departure from
+// its rigid-body position (rigid_body_positions) resolved on the undeformed outward normal
+// carried by the panel's rotation. Units of the airfoil (not chords).
+struct SurfaceDeflection {
+  double upper = 0.0, lower = 0.0;
+};
+SurfaceDeflection mean_normal_deflection(const FlexibleAirfoil& airfoil, const BeamState& state);
+
 }  // namespace aeroel::structure

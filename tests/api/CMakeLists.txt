@@ -3,6 +3,8 @@ aeroel_test(structure_results_test unit structure_results_test.cc LIBS aeroel_ap
 aeroel_test(preset_energy_test verification preset_energy_test.cc LIBS aeroel_api)
 aeroel_test(flow_case_test unit flow_case_test.cc LIBS aeroel_api)
 aeroel_test(aeroelastic_case_test unit aeroelastic_case_test.cc LIBS aeroel_api)
+aeroel_test(flexible_case_test unit flexible_case_test.cc LIBS aeroel_api)
+aeroel_test(flexible_runs_test validation flexible_runs_test.cc LIBS aeroel_api)
 
 # The command line's flow outputs, read back by an independent XML parser (check_vts.py).
 # 300 iterations are enough for a flow field with shocks forming; the check is of the file.
@@ -24,3 +26,11 @@ add_test(NAME AeroelasticOutputs.ResponsePlotIsValidSvg
   COMMAND sh -c "rm -rf response_run && $<TARGET_FILE:aeroel> run --preset pitch-plunge-u4 --set time.periods=1 --set time.steps_per_period=16 --set time.subiterations=5 --out response_run >/dev/null 2>&1 && python3 ${PROJECT_SOURCE_DIR}/scripts/plot_response.py response_run --out response_run/response.svg && python3 -c \"import sys, xml.dom.minidom as m; m.parse(sys.argv[1])\" response_run/response.svg"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(AeroelasticOutputs.ResponsePlotIsValidSvg PROPERTIES LABELS service)
+
+# A flexible run's outputs through the command line (summary, series.csv, skin.csv) and
+# scripts/plot_flexible.py on them, every SVG parsed as XML: 20 steps of flexible-fixed-a0,
+# and 16 steps of the pitch/plunge preset, flexible and rigid.
+add_test(NAME FlexibleOutputs.PlotsAreValidSvg
+  COMMAND sh -c "rm -rf flex_a0 flex_pp flex_pp_rigid && A=$<TARGET_FILE:aeroel> && P=${PROJECT_SOURCE_DIR}/scripts/plot_flexible.py && X='import sys, xml.dom.minidom as m; [m.parse(f) for f in sys.argv[1:]]' && $A run --preset flexible-fixed-a0 --set time.t_end_s=0.04 --out flex_a0 >/dev/null 2>&1 && $A run --preset flexible-pp-u1.19 --set time.periods=0.16 --out flex_pp >/dev/null 2>&1 && $A run --preset flexible-pp-u1.19 --set time.periods=0.16 --set structure.type=rigid --out flex_pp_rigid >/dev/null 2>&1 && test -s flex_a0/skin.csv && python3 $P shapes flex_a0 --amplify 10 --out flex_a0/shapes.svg && python3 $P normal flex_a0 --out flex_a0/normal.svg && python3 $P phase flex_pp flex_pp_rigid --out flex_pp/phase.svg && python3 $P compare flex_pp_rigid flex_pp --out flex_pp/compare.svg && python3 -c \"$X\" flex_a0/shapes.svg flex_a0/normal.svg flex_pp/phase.svg flex_pp/compare.svg"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(FlexibleOutputs.PlotsAreValidSvg PROPERTIES LABELS service)

@@ -95,7 +95,7 @@ TEST(CaseTest, EveryRuleIsReportedWithPathAndRule) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const std::vector<RuleCase> rules = {
       {"kind", 3, "kind", "must be a string"},
-      {"kind", "fluid", "kind", "unknown kind; valid kinds: structure, flow, aeroelastic, flutter_search"},
+      {"kind", "fluid", "kind", "unknown kind; valid kinds: structure, flow, aeroelastic, flutter_search, flexible"},
       {"name", 7, "name", "must be a string"},
       {"name", "../etc", "name",
        "must be 1 to 64 of the characters A-Z a-z 0-9 . _ - and not start with ."},
@@ -394,13 +394,19 @@ TEST(PresetTest, EveryPresetValidates) {
   EXPECT_EQ(names, (std::set<std::string>{"cantilever-gravity", "free-chain", "flying-beam",
                                           "naca0012-subsonic", "naca0012-transonic",
                                           "agard-ct3", "agard-ct5", "pitch-plunge-u4",
-                                          "pitch-plunge-u8", "flutter-search-m05"}));
+                                          "pitch-plunge-u8", "flutter-search-m05",
+                                          "flexible-fixed-a0", "flexible-fixed-a5",
+                                          "flexible-pp-u1.19", "flexible-pp-u1.81",
+                                          "flexible-pp-u2.42", "flexible-pp-u2.51",
+                                          "flexible-pp-u2.42-d10"}));
   const Result<Json> unknown = preset("pendulum");
   ASSERT_FALSE(unknown.ok());
   EXPECT_EQ(unknown.errors()[0].rule,
             "unknown preset; valid presets: cantilever-gravity, free-chain, flying-beam, "
             "naca0012-subsonic, naca0012-transonic, agard-ct3, agard-ct5, pitch-plunge-u4, "
-            "pitch-plunge-u8, flutter-search-m05");
+            "pitch-plunge-u8, flutter-search-m05, flexible-fixed-a0, flexible-fixed-a5, "
+            "flexible-pp-u1.19, flexible-pp-u1.81, flexible-pp-u2.42, flexible-pp-u2.51, "
+            "flexible-pp-u2.42-d10");
 }
 
 // The paper's Table 1 as the issue states it (Landon, AGARD-R-702, cases 3 and 5).

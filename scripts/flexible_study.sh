@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# The flexible-airfoil study of paper sec. VII (README, docs/flexible-airfoil.md): every
+# flexible preset, each pitch/plunge one also as a rigid airfoil ("structure.type": "rigid")
+# and with the integrated coupling, two runs at a time; then the figures in docs/flexible/
+# and a table of the classifications on stdout. About 15 minutes on two cores. Needs a build.
+set -uo pipefail
+cd "$(dirname "$0")/.."
+aeroel=build/server/aeroel
+[ -x "$aeroel" ] || scripts/build.sh
+out=out/flexible
+mkdir -p "$out" docs/flexible
+jobs=()
+for p in flexible-fixed-a0 flexible-fixed-a5; do
+  jobs+=("$p|$p|")
+  jobs+=("$p|$p-integrated|--set coupling.method=integrated")
+done
+for u in 1.19 1.81 2.42 2.51 2.42-d10; do
+  p=flexible-pp-u$u
+  jobs+=("$p|$p|")
+  jobs+=("$p|$p-rigid|--set structure.type=rigid")
+done
+jobs+=("flexible-pp-u2.42|flexible-pp-u2.42-integrated|--set coupling.method=integrated")
+printf '%s\n' "${jobs[@]}" | xargs -P 2 -I{} bash -c '
+  IFS="|" read -r preset dir extra <<< "{}"
+  '"$aeroel"' run --preset "$preset" $extra --out '"$out"'/"$dir" > '"$out"'/"$dir".log 2>&1
+  echo "$dir: exit $?"'
+python3 scripts/plot_flexible.py shapes $out/flexible-fixed-a0 --amplify 10 --out docs/flexible/fixed-a0-shapes.svg
+python3 scripts/plot_flexible.py shapes $out/flexible-fixed-a5 --amplify 10 --out docs/flexible/fixed-a5-shapes.svg
+python3 scripts/plot_flexible.py normal $out/flexible-fixed-a0 --out docs/flexible/fixed-a0-normal.svg
+python3 scripts/plot_flexible.py normal $out/flexible-fixed-a5 --out docs/flexible/fixed-a5-normal.svg
+for u in 1.19 1.81 2.42 2.51 2.42-d10; do
+  python3 scripts/plot_flexible.py compare $out/flexible-pp-u$u-rigid $out/flexible-pp-u$u \
+    --out docs/flexible/pp-u$u-alpha.svg
+done
+python3 scripts/plot_flexible.py phase $out/flexible-pp-u2.42 $out/flexible-pp-u2.42-rigid \
+  $out/flexible-pp-u2.42-d10 $out/flexible-pp-u2.42-d10-rigid --out docs/flexible/pp-u2.42-phase.svg
+python3 scripts/plot_flexible.py shapes $out/flexible-pp-u1.81 --amplify 10 --out docs/flexible/pp-u1.81-shapes.svg
+python3 scripts/plot_flexible.py shapes $out/flexible-pp-u2.42 --amplify 10 --out docs/flexible/pp-u2.42-shapes.svg
+python3 - "$out" <<'PY'
+import json, os, sys
+out = sys.argv[1]
+print("| run | status | classification | sigma (per c/a_inf) | LCO amplitude (deg) | max |alpha| (deg) | wall s/step |")
+print("|---|---|---|---|---|---|---|")
+for d in sorted(os.listdir(out)):
+    p = os.path.join(out, d, "summary.json")
+    if not os.path.isfile(p):
+        continue
+    s = json.load(open(p))
+    a = [abs(float(l.split(",")[1])) for l in open(os.path.join(out, d, "series.csv")).readlines()[1:]]
+    def g(k, f="%.4g"):
+        v = s.get(k)
+        return f % v if isinstance(v, (int, float)) else "-"
+    print("| %s | %s | %s | %s | %s | %.2f | %s |" % (d, s["status"], s.get("classification", "-"),
+          g("growth_rate"), g("lco_amplitude_deg", "%.2f"), max(a) if a else 0, g("wall_time_per_step_s", "%.3f")))
+PY
