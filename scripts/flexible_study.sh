@@ -28,12 +28,17 @@ python3 scripts/plot_flexible.py shapes $out/flexible-fixed-a0 --amplify 10 --ou
 python3 scripts/plot_flexible.py shapes $out/flexible-fixed-a5 --amplify 10 --out docs/flexible/fixed-a5-shapes.svg
 python3 scripts/plot_flexible.py normal $out/flexible-fixed-a0 --out docs/flexible/fixed-a0-normal.svg
 python3 scripts/plot_flexible.py normal $out/flexible-fixed-a5 --out docs/flexible/fixed-a5-normal.svg
-for u in 1.19 1.81 2.42 2.51 2.42-d10; do
+for u in 1.19 1.81 2.42 2.51; do
   python3 scripts/plot_flexible.py compare $out/flexible-pp-u$u-rigid $out/flexible-pp-u$u \
     --out docs/flexible/pp-u$u-alpha.svg
 done
-python3 scripts/plot_flexible.py phase $out/flexible-pp-u2.42 $out/flexible-pp-u2.42-rigid \
-  $out/flexible-pp-u2.42-d10 $out/flexible-pp-u2.42-d10-rigid --out docs/flexible/pp-u2.42-phase.svg
+# Fig. 23 (and 26: the 10-degree release, when its steady start converges).
+phase=()
+for d in flexible-pp-u1.81 flexible-pp-u1.81-rigid flexible-pp-u2.42 flexible-pp-u2.42-rigid \
+         flexible-pp-u2.42-d10 flexible-pp-u2.42-d10-rigid; do
+  [ "$(wc -l < $out/$d/series.csv)" -gt 2 ] && phase+=("$out/$d")
+done
+python3 scripts/plot_flexible.py phase "${phase[@]}" --out docs/flexible/pp-phase.svg
 python3 scripts/plot_flexible.py shapes $out/flexible-pp-u1.81 --amplify 10 --out docs/flexible/pp-u1.81-shapes.svg
 python3 scripts/plot_flexible.py shapes $out/flexible-pp-u2.42 --amplify 10 --out docs/flexible/pp-u2.42-shapes.svg
 python3 - "$out" <<'PY'

@@ -7,7 +7,10 @@
 // the higher pressure, contracts. And the energy balance: the skin's energy change is the
 // work of the loads it received (ICEC with the load held over each step).
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -62,6 +65,49 @@ TEST(FlexibleFixed, UpperDistendsAndLowerContractsAtFiveDegrees) {
   EXPECT_GT(r.deflection.upper_final, 0.0);
   EXPECT_LT(r.deflection.lower_final, 0.0);
   EXPECT_LT(std::abs(r.energy_change - r.work), 0.01 * std::abs(r.work));
+}
+
+// Acceptance 5: flexible-pp-u2.42 at its step, at half the step and with twice the skin
+// elements. Here the response grows (sigma ~ 0.10 per c/a_inf) and every run stops at the
+// alpha limit (15 deg) in its third pitch period, so the peak over the first five periods is
+// the limit crossing; the peaks of the first two periods, which the limit does not set, are
+// compared too. The bound is the 5% on each.
+std::vector<double> period_peaks(const char* name, const std::string& key, Json value) {
+  Json document = preset(name).value();
+  document[Json::json_pointer(key)] = std::move(value);
+  const FlexibleCase c = std::get<FlexibleCase>(parse_case(document).value().body);
+  const structure::FlexibleAirfoil skin = make_skin(c);
+  const grid::StructuredGrid g = grid::make_ogrid(c.airfoil(), c.grid);
+  aeroelastic::FlexibleFlowSettings settings = flexible_flow_settings(c);
+  const long per_period = document["time"].value("steps_per_period", 100);
+  settings.steps = static_cast<int>(5 * per_period);
+  const aeroelastic::FlexibleFlowResult r = aeroelastic::simulate_flexible_flow(
+      g, c.gamma, skin, structure::rigid_body_state(skin, -c.alpha0_rad, {0, 0}), c.numerics,
+      settings);
+  std::vector<double> peaks(3, 0.0);  // periods 1, 2, and all five
+  for (const aeroelastic::FlexibleFlowSample& s : r.samples) {
+    const long period = s.step / per_period;
+    if (period < 2) peaks[period] = std::max(peaks[period], std::abs(s.alpha_deg));
+    peaks[2] = std::max(peaks[2], std::abs(s.alpha_deg));
+  }
+  std::printf("%s with %s = %s: peak |alpha| %.4f, %.4f deg in periods 1, 2; %.4f deg over the "
+              "run (%d steps of %ld; stopped at the alpha limit: %d)\n",
+              name, key.c_str(), document[Json::json_pointer(key)].dump().c_str(), peaks[0],
+              peaks[1], peaks[2], r.samples.back().step, 5 * per_period,
+              r.response.hit_alpha_limit ? 1 : 0);
+  return peaks;
+}
+
+TEST(FlexiblePitchPlunge, HalfTheStepAndTwiceTheElementsMoveThePeakByLessThanFivePercent) {
+  const std::vector<double> base = period_peaks("flexible-pp-u2.42", "/time/steps_per_period", 100);
+  const std::vector<double> fine_time =
+      period_peaks("flexible-pp-u2.42", "/time/steps_per_period", 200);
+  const std::vector<double> fine_skin =
+      period_peaks("flexible-pp-u2.42", "/structure/skin_elements", 128);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_LT(std::abs(fine_time[i] / base[i] - 1.0), 0.05) << "peak " << i;
+    EXPECT_LT(std::abs(fine_skin[i] / base[i] - 1.0), 0.05) << "peak " << i;
+  }
 }
 
 }  // namespace
