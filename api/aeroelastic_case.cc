@@ -107,13 +107,7 @@ void check_work(const AeroelasticCase& c, long runs, Errors& errors, const Json&
 // The keys both kinds share; the kind and the search are the caller's.
 void read_common(ObjectReader& top, AeroelasticCase& c, bool with_u_star,
                  std::string_view default_name) {
-  if (const auto name = top.string("name", std::string(default_name))) {
-    if (valid_case_name(*name)) {
-      c.name = *name;
-    } else {
-      top.error("name", kCaseNameRule);
-    }
-  }
+  read_case_name(top, default_name, c.name);
   read_airfoil(top, c.airfoil_label, c.airfoil_points);
   read_time(top, c);  // before the structure: alpha0_deg is checked against alpha_limit_deg
   read_structure(top, c, with_u_star);

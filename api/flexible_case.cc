@@ -43,6 +43,9 @@ void read_structure(ObjectReader& top, FlexibleCase& c) {
   std::optional<ObjectReader> r = top.object("structure", Presence::Required);
   if (!r) return;
   if (const auto t = r->choice("type", {"flexible", "rigid"}, "flexible")) c.rigid = *t == "rigid";
+  if (const auto v = r->choice("integrator", {"icec", "trapezoidal"}, "icec")) {
+    c.integrator = *v == "icec" ? structure::IntegratorKind::Icec : structure::IntegratorKind::Trapezoidal;
+  }
   structure::FlexibleAirfoilSettings& s = c.skin;
   const double pa = kLbmPerKg / kInchPerMetre;  // Pa = kg/(m s^2) in lbm/(in s^2)
   if (const auto v = r->integer("skin_elements", 8, s.skin_elements)) {
@@ -193,13 +196,7 @@ Result<FlexibleCase> parse_flexible_case(const Json& document) {
   FlexibleCase c;
   ObjectReader top(document, "", errors, filled);
   top.choice("kind", {std::string(FlexibleCase::kind)});
-  if (const auto name = top.string("name", std::string("flexible"))) {
-    if (valid_case_name(*name)) {
-      c.name = *name;
-    } else {
-      top.error("name", kCaseNameRule);
-    }
-  }
+  read_case_name(top, "flexible", c.name);
   read_airfoil(top, c.airfoil_label, c.airfoil_points);
   read_structure(top, c);
   std::optional<double> u_star;
@@ -248,6 +245,7 @@ aeroelastic::FlexibleFlowSettings flexible_flow_settings(const FlexibleCase& c) 
   s.pseudo_dt_ref = c.pseudo_dt_ref;
   s.integrated = c.integrated;
   s.alpha_limit_deg = c.alpha_limit_deg;
+  s.integrator = c.integrator;
   return s;
 }
 

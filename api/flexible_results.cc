@@ -78,6 +78,8 @@ Json common(const FlexibleCase& c, const structure::FlexibleAirfoil& skin, long 
   s["time_unit"] = std::string(FlexibleCase::time_unit);
   s["structure_type"] = c.rigid ? "rigid" : "flexible";
   s["method"] = c.rigid ? Json(nullptr) : Json(c.integrated ? "integrated" : "original");
+  s["integrator"] = c.rigid ? Json(nullptr)
+                            : Json(c.integrator == structure::IntegratorKind::Icec ? "icec" : "trapezoidal");
   s["steps"] = steps;
   s["mach"] = c.mach;
   const Json derived = flexible_derived(c, skin);

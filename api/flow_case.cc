@@ -404,13 +404,7 @@ Result<FlowCase> parse_flow_case(const Json& document) {
   FlowCase result;
   ObjectReader top(document, "", errors, filled);
   top.choice("kind", {std::string(FlowCase::kind)});
-  if (const auto name = top.string("name", "flow")) {
-    if (valid_case_name(*name)) {
-      result.name = *name;
-    } else {
-      top.error("name", kCaseNameRule);
-    }
-  }
+  read_case_name(top, "flow", result.name);
   read_airfoil(top, result.airfoil_label, result.airfoil_points);
   const std::optional<double> alpha_deg = read_flow(top, result);
   const std::optional<MotionKeys> motion = read_motion(top, result, alpha_deg);

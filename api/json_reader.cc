@@ -62,6 +62,16 @@ const Json& ObjectReader::given(std::string_view key) const {
   return it == object_->end() ? null_json() : *it;
 }
 
+void read_case_name(ObjectReader& top, std::string_view fallback, std::string& name) {
+  if (const auto given = top.string("name", std::string(fallback))) {
+    if (valid_case_name(*given)) {
+      name = *given;
+    } else {
+      top.error("name", kCaseNameRule);
+    }
+  }
+}
+
 bool valid_case_name(const std::string& name) {
   if (name.empty() || name.size() > 64 || name.front() == '.') return false;
   return std::all_of(name.begin(), name.end(), [](char c) {

@@ -110,6 +110,9 @@ bool valid_case_name(const std::string& name);
 inline constexpr const char* kCaseNameRule =
     "must be 1 to 64 of the characters A-Z a-z 0-9 . _ - and not start with .";
 
+// "name" of a case (the fallback when missing), checked against valid_case_name into `name`.
+void read_case_name(ObjectReader& top, std::string_view fallback, std::string& name);
+
 // Formats a number the way the error messages show coordinates: shortest, e.g. 1, 0.5, 1e-06.
 std::string format_number(double x);
 

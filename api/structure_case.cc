@@ -84,13 +84,7 @@ struct Reading {
 
 void read_header(ObjectReader& top, StructureCase& result) {
   top.choice("kind", {std::string(StructureCase::kind)});
-  if (const auto name = top.string("name", "structure")) {
-    if (valid_case_name(*name)) {
-      result.name = *name;
-    } else {
-      top.error("name", kCaseNameRule);
-    }
-  }
+  read_case_name(top, "structure", result.name);
   if (const auto integrator = top.choice("integrator", {"icec", "trapezoidal"}, "icec")) {
     result.options.integrator = *integrator == "icec" ? structure::IntegratorKind::Icec
                                                       : structure::IntegratorKind::Trapezoidal;

@@ -20,6 +20,7 @@ for u in 1.19 1.81 2.42 2.51 2.42-d10; do
   jobs+=("$p|$p-rigid|--set structure.type=rigid")
 done
 jobs+=("flexible-pp-u2.42|flexible-pp-u2.42-integrated|--set coupling.method=integrated")
+jobs+=("flexible-pp-u1.81|flexible-pp-u1.81-trapezoidal|--set structure.integrator=trapezoidal")
 printf '%s\n' "${jobs[@]}" | xargs -P 2 -I{} bash -c '
   IFS="|" read -r preset dir extra <<< "{}"
   '"$aeroel"' run --preset "$preset" $extra --out '"$out"'/"$dir" > '"$out"'/"$dir".log 2>&1

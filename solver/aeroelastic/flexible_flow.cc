@@ -136,6 +136,8 @@ FlexibleFlowResult simulate_flexible_flow(const grid::StructuredGrid& grid, doub
   const double q_inf = 0.5 * p_scale * settings.mach * settings.mach;
   const double ca = std::cos(settings.alpha_flow_rad), sa = std::sin(settings.alpha_flow_rad);
   const structure::IcecIntegrator icec(skin.model, structure::NewtonOptions{});
+  const structure::TrapezoidalIntegrator trapezoidal(skin.model, structure::NewtonOptions{});
+  const bool use_icec = settings.integrator == structure::IntegratorKind::Icec;
   flow::EulerSolver solver(grid, flow::FlowConditions{settings.mach, settings.alpha_flow_rad, gamma},
                            numerics);
   FluidView view(skin, grid, settings);
@@ -208,7 +210,13 @@ FlexibleFlowResult simulate_flexible_flow(const grid::StructuredGrid& grid, doub
   Eigen::VectorXd f = loads(mid, now);
   bool hit_limit = false;
   for (int n = 0; n < settings.steps; ++n) {
-    icec.step(s, dt, f);  // the load of t^(n+1/2), held
+    // The load of t^(n+1/2), held over the step.
+    if (use_icec) {
+      icec.step(s, dt, f);
+    } else {
+      if (n == 0) trapezoidal.initialize(s, f);
+      trapezoidal.step(s, dt, f);
+    }
     record(s);
     if (progress && !progress(Progress{n + 1, settings.steps, s.t})) throw Cancelled(n + 1);
     if (std::abs(result.samples.back().alpha_deg) > settings.alpha_limit_deg) {

@@ -1,5 +1,5 @@
 // The flexible airfoil in the flow (paper sec. IV and VII): the skin of
-// structure/flexible_airfoil.h integrated by ICEC, the Euler solver with every grid line on
+// structure/flexible_airfoil.h integrated by ICEC (the trapezoidal rule as an option), the Euler solver with every grid line on
 // the frame of the skin element under its wall point (skin_frames.h) and the element's small
 // elastic offset moving its points by eq. (50) (the integrated corotational approach), or, as
 // an option, Lin's original method: every line on the rigid-body frame of the shear panel and
@@ -29,6 +29,7 @@
 #include "solver/flow/euler_solver.h"
 #include "solver/run_control.h"
 #include "solver/structure/flexible_airfoil.h"
+#include "solver/structure/integrators.h"
 
 namespace aeroel::aeroelastic {
 
@@ -43,6 +44,9 @@ struct FlexibleFlowSettings {
   int subiterations = 30;
   double pseudo_dt_ref = 15.0;
   bool integrated = true;  // false: the original method
+  // ICEC (the paper's) or the nonlinear trapezoidal rule, each with the load held over the
+  // step; the trapezoidal rule starts from the accelerations of the first load.
+  structure::IntegratorKind integrator = structure::IntegratorKind::Icec;
   // As SectionFlowSettings::alpha_limit_deg: the run stops, classified divergent, when the
   // panel's |alpha| exceeds it.
   double alpha_limit_deg = 15.0;

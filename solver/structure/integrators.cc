@@ -30,10 +30,22 @@ void IntegratorBase::initialize(BeamState& state) const {
   }
 }
 
+void IntegratorBase::initialize(BeamState& state, const Eigen::VectorXd& held) const {
+  initialize(state);
+  for (int i = 0; i < mass_.size(); ++i) {
+    if (mass_[i] > 0.0 && free_[i] != 0.0) state.a[i] += held[i] / mass_[i];
+  }
+}
+
 StepReport TrapezoidalIntegrator::step(BeamState& state, double dt) const {
+  return step(state, dt, Eigen::VectorXd::Zero(mass_.size()));
+}
+
+StepReport TrapezoidalIntegrator::step(BeamState& state, double dt,
+                                       const Eigen::VectorXd& held) const {
   const double t_next = state.t + dt;
   const Eigen::VectorXd f_e_next = applied_loads(model_, t_next);
-  const Eigen::VectorXd load_next = f_e_next + gravity_;
+  const Eigen::VectorXd load_next = f_e_next + gravity_ + held;
   const double c = 4.0 / (dt * dt);
   Eigen::VectorXd p_next = state.p + dt * state.v + 0.5 * dt * dt * state.a;
   Eigen::VectorXd f_i;
@@ -50,7 +62,7 @@ StepReport TrapezoidalIntegrator::step(BeamState& state, double dt) const {
       });
   const Eigen::VectorXd dp = p_next - state.p;
   const Eigen::VectorXd a_next = c * (dp - dt * state.v) - state.a;
-  state.external_work += 0.5 * (applied_loads(model_, state.t) + f_e_next).dot(dp);
+  state.external_work += (0.5 * (applied_loads(model_, state.t) + f_e_next) + held).dot(dp);
   state.v += 0.5 * dt * (state.a + a_next);
   state.a = a_next;
   state.p = p_next;

@@ -28,6 +28,8 @@ class IntegratorBase {
   // Sets the accelerations of `state` from equilibrium at its time: M a = f_e - f_i on the
   // DOFs with mass (zero on the others).
   void initialize(BeamState& state) const;
+  // The same with `held` (a full DOF vector) added to the load: the coupling's first load.
+  void initialize(BeamState& state, const Eigen::VectorXd& held) const;
 
  protected:
   const BeamModel& model_;
@@ -42,6 +44,10 @@ class TrapezoidalIntegrator : public IntegratorBase {
  public:
   using IntegratorBase::IntegratorBase;
   StepReport step(BeamState& state, double dt) const;
+  // The same step with `held` added to the load at t + dt and held over the step (its work
+  // held^T dp joins external_work); the rule itself does not conserve energy, so the balance
+  // is the rule's own.
+  StepReport step(BeamState& state, double dt, const Eigen::VectorXd& held) const;
 };
 
 class IcecIntegrator : public IntegratorBase {

@@ -107,6 +107,30 @@ TEST(Integrators, IcecHeldLoadClosesTheEnergyBalance) {
   EXPECT_LT(worst / scale, 1e-9);
 }
 
+TEST(Integrators, TrapezoidalHeldLoadIsTheAppliedLoad) {
+  // The coupling's trapezoidal option: a load held over every step is the same as that load
+  // applied for all time, including the starting accelerations and the work.
+  BeamModel applied = pushed_beam();
+  applied.loads = {NodalLoad{10, 8.0, 0.0, 80.0, 0.0, 1e300}};
+  BeamModel bare = applied;
+  bare.loads.clear();
+  const TrapezoidalIntegrator with_loads(applied, NewtonOptions{}), held_loads(bare, NewtonOptions{});
+  Eigen::VectorXd held = Eigen::VectorXd::Zero(bare.dofs());
+  held[3 * 10] = 8.0;
+  held[3 * 10 + 2] = 80.0;
+  BeamState a = rest_state(applied), b = rest_state(bare);
+  with_loads.initialize(a);
+  held_loads.initialize(b, held);
+  for (int n = 0; n < 40; ++n) {
+    with_loads.step(a, 0.05);
+    held_loads.step(b, 0.05, held);
+  }
+  EXPECT_GT(a.p.norm(), 1.0);  // it moved
+  EXPECT_LT((a.p - b.p).norm(), 1e-10 * a.p.norm());
+  EXPECT_LT((a.v - b.v).norm(), 1e-10 * a.v.norm());
+  EXPECT_NEAR(a.external_work, b.external_work, 1e-10 * std::abs(a.external_work));
+}
+
 TEST(Integrators, NewtonFailureNamesStepAndTime) {
   const BeamModel model = pushed_beam();
   SimulationOptions options;
