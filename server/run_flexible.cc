@@ -28,6 +28,7 @@ RunOutcome run_flexible(const api::FlexibleCase& c, RunSink& sink) {
   std::string skin_csv = api::skin_header();
   api::DeflectionRecord deflection;
   double max_alpha_deg = 0.0;
+  bool flow_failed = false;
   auto stopped = [&](const char* status) {
     api::Json s{{"kind", std::string(api::FlexibleCase::kind)}, {"name", c.name},
                 {"status", status}, {"time_unit", std::string(api::FlexibleCase::time_unit)},
@@ -37,7 +38,7 @@ RunOutcome run_flexible(const api::FlexibleCase& c, RunSink& sink) {
     // As the flutter search counts it (flutter_search.h): a flow that fails after alpha grew
     // past 1.5 x its release is a divergent response.
     const double release_deg = std::abs(c.alpha0_rad) * 180.0 / std::numbers::pi;
-    if (!outcome.error.empty() && release_deg > 0.0 && max_alpha_deg > 1.5 * release_deg) {
+    if (flow_failed && release_deg > 0.0 && max_alpha_deg > 1.5 * release_deg) {
       s["classification"] = "divergent";
       s["flow_failure"] = outcome.error;
     }
@@ -83,6 +84,7 @@ RunOutcome run_flexible(const api::FlexibleCase& c, RunSink& sink) {
   } catch (const SolverError& e) {
     outcome.status = RunStatus::Failed;
     outcome.error = describe(e, api::FlexibleCase::time_unit);
+    flow_failed = e.reason().rfind("skin: ", 0) != 0;  // flexible_flow.h prefixes the skin's
     outcome.summary = stopped("failed");
   } catch (const Cancelled& e) {
     outcome.status = RunStatus::Cancelled;

@@ -210,12 +210,16 @@ FlexibleFlowResult simulate_flexible_flow(const grid::StructuredGrid& grid, doub
   Eigen::VectorXd f = loads(mid, now);
   bool hit_limit = false;
   for (int n = 0; n < settings.steps; ++n) {
-    // The load of t^(n+1/2), held over the step.
-    if (use_icec) {
-      icec.step(s, dt, f);
-    } else {
-      if (n == 0) trapezoidal.initialize(s, f);
-      trapezoidal.step(s, dt, f);
+    // The load of t^(n+1/2), held over the step. A structural failure reports its time in
+    // the flow's unit, as the flow's own failures do.
+    try {
+      if (use_icec) {
+        icec.step(s, dt, f);
+      } else {
+        trapezoidal.step(s, dt, f);
+      }
+    } catch (const SolverError& e) {
+      throw SolverError(e.step(), e.time() / settings.scales.time, "skin: " + e.reason());
     }
     record(s);
     if (progress && !progress(Progress{n + 1, settings.steps, s.t})) throw Cancelled(n + 1);

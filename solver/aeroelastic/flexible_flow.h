@@ -15,6 +15,8 @@
 // neighbouring lines' frames angular rates that differ by up to 100% of the rigid rate, and
 // the run diverges at the trailing edge (flexible_flow_test); the original method holds.
 //
+// A SolverError from the flow or the skin's Newton iteration gives the time in c/a_inf.
+//
 // Units: the structure's (flexible_airfoil.h); FlowScales converts lengths and times, and
 // pressure_scale = rho_inf a_inf^2 in structure units converts the flow's pressures.
 // Coefficients are on q_inf = pressure_scale M^2 / 2 and the chord; C_m about the elastic
@@ -45,7 +47,9 @@ struct FlexibleFlowSettings {
   double pseudo_dt_ref = 15.0;
   bool integrated = true;  // false: the original method
   // ICEC (the paper's) or the nonlinear trapezoidal rule, each with the load held over the
-  // step; the trapezoidal rule starts from the accelerations of the first load.
+  // step. The trapezoidal rule starts from the skin's accelerations at rest (zero): with
+  // those of the first load its predictor p + dt v + dt^2/2 a overshoots on the skin's tiny
+  // rotary inertias and Newton fails at the first step.
   structure::IntegratorKind integrator = structure::IntegratorKind::Icec;
   // As SectionFlowSettings::alpha_limit_deg: the run stops, classified divergent, when the
   // panel's |alpha| exceeds it.

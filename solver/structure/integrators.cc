@@ -30,13 +30,6 @@ void IntegratorBase::initialize(BeamState& state) const {
   }
 }
 
-void IntegratorBase::initialize(BeamState& state, const Eigen::VectorXd& held) const {
-  initialize(state);
-  for (int i = 0; i < mass_.size(); ++i) {
-    if (mass_[i] > 0.0 && free_[i] != 0.0) state.a[i] += held[i] / mass_[i];
-  }
-}
-
 StepReport TrapezoidalIntegrator::step(BeamState& state, double dt) const {
   return step(state, dt, Eigen::VectorXd::Zero(mass_.size()));
 }

@@ -28,8 +28,6 @@ class IntegratorBase {
   // Sets the accelerations of `state` from equilibrium at its time: M a = f_e - f_i on the
   // DOFs with mass (zero on the others).
   void initialize(BeamState& state) const;
-  // The same with `held` (a full DOF vector) added to the load: the coupling's first load.
-  void initialize(BeamState& state, const Eigen::VectorXd& held) const;
 
  protected:
   const BeamModel& model_;
