@@ -145,6 +145,10 @@ void read_time(ObjectReader& top, FlexibleCase& c, double pitch_period_s) {
   std::optional<ObjectReader> r = top.object("time", Presence::Optional);
   if (!r) return;
   const bool by_seconds = !r->given("dt_s").is_null() || !r->given("t_end_s").is_null();
+  if (by_seconds && c.rigid) {
+    // The section (section_flow.h) steps a whole number of times per pitch period.
+    r->error("dt_s", "structure.type \"rigid\" takes steps_per_period and periods, not dt_s");
+  }
   if (by_seconds) {
     const auto dt = r->number("dt_s", Range::positive());
     const auto t_end = r->number("t_end_s", Range::positive());

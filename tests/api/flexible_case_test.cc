@@ -118,6 +118,9 @@ TEST(FlexibleCase, RejectsBadInputWithTheKeyAndTheRule) {
   EXPECT_TRUE(has_error(errors_of(with(minimal(), "/coupling/method", "remesh")), "coupling.method", ""));
   EXPECT_TRUE(has_error(errors_of(with(minimal(), "/structure/youngs_modulus", 1e5)),
                         "structure.youngs_modulus", "unknown"));
+  Json rigid_by_seconds = with(minimal(), "/structure/type", "rigid");
+  rigid_by_seconds["time"] = {{"dt_s", 0.01}, {"t_end_s", 1.0}};
+  EXPECT_TRUE(has_error(errors_of(rigid_by_seconds), "time.dt_s", "steps_per_period"));
 }
 
 TEST(FlexibleCase, RigidCounterpartIsTheSectionOfTheSkinsMassProperties) {
