@@ -57,7 +57,7 @@ struct FlexibleCase {
   double speed = 0.0;           // U_inf, in/s (from u_star or given)
   double rho_inf = 1.0;         // lbm/in^3
   double p_inside = -1.0;       // lbm/(in s^2); negative: the freestream pressure
-  bool integrated = true;       // coupling.method: "integrated" (the paper) or "original" (Lin)
+  bool integrated = false;      // coupling.method: "integrated" (the paper) or "original" (Lin)
   structure::IntegratorKind integrator = structure::IntegratorKind::Icec;  // structure.integrator
   // Time: dt in s and the number of structural steps (from steps_per_period x periods of the
   // uncoupled pitch period, or dt_s and t_end_s).

@@ -140,7 +140,7 @@ const Preset kPresets[] = {
 })"},
     // The flexible airfoil of paper sec. VII in the units of api/flexible_case.h (in, lbm, s;
     // E = 1e5 psi = 3.861e7 lbm/(in s^2)); Lin's original coupling, because the integrated
-    // one diverges at the first coupled step on these loads (docs/flexible-airfoil.md).
+    // one diverges within the first two coupled steps on these loads (docs/flexible-airfoil.md).
     // flexible-fixed-a5's steady start ramps its time step over 300 iterations: with the
     // default 50 the M 0.8, 5 deg flow diverges at the trailing edge (iteration 115).
     {{"flexible-fixed-a0",

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The flexible-airfoil study of paper sec. VII (README, docs/flexible-airfoil.md): every
-# flexible preset, each pitch/plunge one also as a rigid airfoil ("structure.type": "rigid")
-# and with the integrated coupling, two runs at a time; then the figures in docs/flexible/
-# and a table of the classifications on stdout. About 15 minutes on two cores. Needs a build.
+# flexible preset, each pitch/plunge one also as a rigid airfoil ("structure.type": "rigid"),
+# the fixed ones and flexible-pp-u2.42 also with the integrated coupling, and
+# flexible-pp-u1.81 with the trapezoidal rule, two runs at a time; then the figures in
+# docs/flexible/ and a table of the classifications on stdout. About 10 minutes on two cores.
+# Needs a build.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 aeroel=build/server/aeroel

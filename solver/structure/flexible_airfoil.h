@@ -6,10 +6,9 @@
 // nodal loads of the wall pressure, the moving frame of each skin element (eq. 41) and the
 // small elastic offset of a wall point from that frame (the wall Delta x^ of eq. 50).
 //
-// Units: any consistent system; every quantity below is per unit span. The issue's system
-// (sec. VII; the paper does not close it) is length in inches, force in lbf, time in s, hence
-// mass in lbf s^2/in, E and pressure in psi, k_h in lbf/in per inch of span, k_alpha in
-// lbf in/rad per inch of span. Chord 1 in, skin mass 1, rho_inf = 1 in the same units.
+// Units: any consistent system; every quantity below is per unit span. The flexible cases
+// use inches, seconds and pounds-mass (api/flexible_case.h: force in lbm in/s^2, so E =
+// 1e5 psi is 3.861e7), chord 1 in, skin mass 1 lbm per inch of span.
 //
 // Model (our choices where the paper is silent)
 // - Skin nodes in Selig order (trailing edge, upper surface, leading edge, lower surface),
@@ -53,7 +52,8 @@ struct FlexibleAirfoilSettings {
   // the conditioning of the Newton matrix without changing the answer.
   double k_s = 1e6;
   double elastic_axis_x = 0.25;  // absolute x of the elastic axis, on the chord line
-  // Even. 64 until the convergence study of issue #7 (acceptance 5) sets the default.
+  // Even. 32, 64 and 128 give the fixed cases' mean deflections within 4%
+  // (docs/flexible-airfoil.md).
   int skin_elements = 64;
   // Panel EA over the skin's. With 1e6 the panel's stretch, bow and end-to-end kink stay
   // below 1e-5 of the skin's deflection (statics at 1 psi, the flow-off release), and its

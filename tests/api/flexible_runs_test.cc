@@ -1,4 +1,4 @@
-// The flexible issue's acceptance 3 and 4 on its presets, run as the service runs them (the
+// The flexible issue's acceptance 3, 4 and 5 on its presets, run as the service runs them (the
 // preset parsed, then the solver): flexible-fixed-a0 and -a5, the skin held as a body by
 // stiff springs at M 0.8 and U = 7.96 in/s, released into the steady flow of its incidence.
 //
