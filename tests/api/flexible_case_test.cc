@@ -206,7 +206,9 @@ void expect_schema_matches(const Json& schema, const Json& filled, const Json& g
     const Json& property = properties.at(it.key());
     EXPECT_FALSE(property.value("description", "").empty()) << it.key();
     const bool left_out = !given.is_object() || !given.contains(it.key());
-    if (left_out && property.contains("default")) EXPECT_EQ(property["default"], it.value()) << it.key();
+    if (left_out && property.contains("default")) {
+      EXPECT_EQ(property["default"], it.value()) << it.key();
+    }
     const Json& inner = given.is_object() && given.contains(it.key()) ? given[it.key()] : Json();
     expect_schema_matches(property, it.value(), inner, pointer + "/" + it.key());
   }
@@ -215,7 +217,9 @@ void expect_schema_matches(const Json& schema, const Json& filled, const Json& g
       "k_h_pa", "k_s_pa", "rho_inf_kg_per_m3", "u_star", "speed_in_per_s", "speed_m_per_s",
       "p_inside_pa", "dt_s", "t_end_s", "steps_per_period", "periods", "naca", "coordinates"};
   for (auto it = properties.begin(); it != properties.end(); ++it) {
-    if (!filled.contains(it.key())) EXPECT_TRUE(alternates.count(it.key())) << it.key();
+    if (!filled.contains(it.key())) {
+      EXPECT_TRUE(alternates.count(it.key())) << it.key();
+    }
   }
 }
 
