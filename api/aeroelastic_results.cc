@@ -16,12 +16,16 @@ std::string response_series_row(const aeroelastic::SectionFlowSample& s) {
 }
 
 Json theodorsen_reference(const AeroelasticCase& c) {
+  return theodorsen_reference(c.section, c.settings.elastic_axis_x);
+}
+
+Json theodorsen_reference(const structure::TypicalSection& section, double elastic_axis_x) {
   aeroelastic::TheodorsenSection t;
-  t.mu = c.section.mu;
-  t.x_alpha = c.section.x_alpha;
-  t.r_alpha_sq = c.section.r_alpha_sq;
-  t.omega_ratio = c.section.omega_ratio;
-  t.a_h = 2.0 * c.settings.elastic_axis_x - 1.0;
+  t.mu = section.mu;
+  t.x_alpha = section.x_alpha;
+  t.r_alpha_sq = section.r_alpha_sq;
+  t.omega_ratio = section.omega_ratio;
+  t.a_h = 2.0 * elastic_axis_x - 1.0;
   const aeroelastic::FlutterPoint p = aeroelastic::theodorsen_flutter(t);
   if (!p.found) return Json{{"found", false}, {"u_star", nullptr}, {"frequency_ratio", nullptr}};
   return Json{{"found", true}, {"u_star", p.u_star}, {"frequency_ratio", p.frequency_ratio},

@@ -20,6 +20,8 @@ Json response_json(const aeroelastic::ResponseAnalysis& r);
 
 // The linear (Theodorsen, incompressible) flutter point of the case's section, for reference.
 Json theodorsen_reference(const AeroelasticCase& c);
+// The same for a section with its elastic axis at x/c = elastic_axis_x.
+Json theodorsen_reference(const structure::TypicalSection& section, double elastic_axis_x);
 
 // summary.json of a finished aeroelastic run.
 Json response_summary(const AeroelasticCase& c, const aeroelastic::SectionFlowResult& result,

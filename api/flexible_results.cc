@@ -88,6 +88,9 @@ Json common(const FlexibleCase& c, const structure::FlexibleAirfoil& skin, long 
   s["steady_start"] = {{"iterations", initial.iterations},
                        {"residual_drop_orders", initial.residual_drop_orders},
                        {"converged", initial.converged}};
+  // The linear incompressible flutter point of the rigid section, for reference (as the
+  // aeroelastic kind's summary gives it).
+  s["theodorsen"] = theodorsen_reference(rigid_section(c, skin), c.skin.elastic_axis_x / c.skin.chord);
   s["wall_time_s"] = wall_time_s;
   s["wall_time_per_step_s"] = steps > 0 ? wall_time_s / static_cast<double>(steps) : 0.0;
   return s;

@@ -75,6 +75,7 @@ TEST(RunFlexible, WritesSeriesSkinAndSummary) {
     EXPECT_TRUE(s.contains(key)) << key;
   }
   EXPECT_NEAR(s["derived"]["q_inf_psi"].get<double>(), 0.5 * 7.96 * 7.96 / 386.0886, 1e-6);
+  EXPECT_TRUE(s["theodorsen"]["found"].get<bool>());
 }
 
 TEST(RunFlexible, RigidVariantRunsTheSectionWithoutSkin) {
@@ -87,6 +88,10 @@ TEST(RunFlexible, RigidVariantRunsTheSectionWithoutSkin) {
       run_flexible(std::get<api::FlexibleCase>(api::parse_case(d).value().body), sink);
   ASSERT_EQ(outcome.status, RunStatus::Succeeded) << outcome.error;
   EXPECT_EQ(outcome.summary["structure_type"], "rigid");
+  // The rigid section of the paper's skin (mu 1.27, x_alpha 0.486, r_alpha^2 0.588,
+  // omega_h/omega_alpha 1.001): Theodorsen's incompressible flutter speed, U* = 1.19 by the
+  // V-g method (docs/flexible-airfoil.md).
+  EXPECT_NEAR(outcome.summary["theodorsen"]["u_star"].get<double>(), 1.19, 0.01);
   EXPECT_TRUE(outcome.summary["method"].is_null());
   EXPECT_EQ(sink.files.count("skin.csv"), 0u);
   EXPECT_EQ(sink.rows.size(), 5u);  // t = 0 and 4 steps
