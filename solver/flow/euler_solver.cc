@@ -40,6 +40,8 @@ EulerSolver::EulerSolver(const grid::StructuredGrid& grid, const FlowConditions&
     v->resize(4 * (line + 1));
   }
   radius_.resize(line);
+  frame_wx_.resize(nj_);
+  frame_wy_.resize(nj_);
   sens_line_.resize(line);
   h_local_.resize(n);
   for (int i = 0; i < n; ++i) {
@@ -104,12 +106,20 @@ void EulerSolver::update_transformation() {
   }
   const int nj = nj_, nk = nk_;
   const grid::Metrics& m = metrics_;
+  // V_t = W + omega x r in grid coordinates r, W = V_j - omega x r_o (r_o = origin_hat):
+  // psi_j = W_x y - W_y x - omega |r|^2 / 2 has psi_y = V_t,x and -psi_x = V_t,y, and does
+  // not depend on where a frame puts its origin, so lines moving alike get one psi_j.
+  std::vector<double>& wx = frame_wx_;
+  std::vector<double>& wy = frame_wy_;
+  frames_differ_ = false;
   for (int j = 0; j < nj; ++j) {
     const FrameMotion& f = frames_[j];
-    // V_t = W + omega x r in grid coordinates r, W = V_j - omega x r_o (r_o = origin_hat):
-    // psi = W_x y - W_y x - omega |r|^2 / 2 has psi_y = V_t,x and -psi_x = V_t,y, and does
-    // not depend on where a frame puts its origin, so lines moving alike get one psi.
-    const double wx = f.vx + f.omega * f.origin_hat_y, wy = f.vy - f.omega * f.origin_hat_x;
+    wx[j] = f.vx + f.omega * f.origin_hat_y;
+    wy[j] = f.vy - f.omega * f.origin_hat_x;
+    const FrameMotion& f0 = frames_[0];
+    frames_differ_ = frames_differ_ || f.omega != f0.omega ||
+                     std::abs(wx[j] - wx[0]) > 1e-14 * (1.0 + std::abs(wx[0])) ||
+                     std::abs(wy[j] - wy[0]) > 1e-14 * (1.0 + std::abs(wy[0]));
     for (int k = 0; k < nk; ++k) {
       const int i = j + nj * k;
       const double x = shape_.x[i], y = shape_.y[i];
@@ -120,12 +130,23 @@ void EulerSolver::update_transformation() {
       vtx_[i] = vt[0] + xdot_[i];
       vty_[i] = vt[1] + ydot_[i];
       vt2_[i] = vtx_[i] * vtx_[i] + vty_[i] * vty_[i];
-      psi_[i] = wx * y - wy * x - 0.5 * f.omega * (x * x + y * y);
+      psi_[i] = wx[j] * y - wy[j] * x - 0.5 * f.omega * (x * x + y * y);
     }
   }
-  // J^-1 U_t = psi_eta and J^-1 V_t = -psi_xi with the metrics' differences (grid.cc): the
-  // discrete divergence delta_xi(psi_eta) - delta_eta(psi_xi) of the transformation fluxes is
-  // zero identically, so a fluid at rest has no flux whatever each line's frame does.
+  // The transformation fluxes as differences of a stream function, with the metrics'
+  // differences (grid.cc): J^-1 U_t = (psi_j)_eta along line j, and J^-1 V_t = -(psi_j)_xi
+  // with line j's own psi_j evaluated at its neighbours j +- 1, the flux swept by line j's
+  // rigid motion. For one rigid motion of every line their discrete divergence
+  // delta_xi(J^-1 U_t) + delta_eta(J^-1 V_t) is zero identically, so a fluid at rest has no
+  // flux. Where neighbouring lines move differently (the skin's elements turning apart) it is
+  // the rate at which the cells between them open, and step() changes the cell areas by it
+  // (the discrete geometric conservation law; eq. 10's -rho div V_t in conservation form).
+  // A psi taken from each point's own line in both differences would keep the cell areas
+  // and push the opened area out through the cells' radial faces, a flux growing with r^2.
+  auto psi_of = [&](int j, int c) {
+    const double x = shape_.x[c], y = shape_.y[c];
+    return wx[j] * y - wy[j] * x - 0.5 * frames_[j].omega * (x * x + y * y);
+  };
   for (int k = 0; k < nk; ++k) {
     for (int j = 0; j < nj; ++j) {
       const int i = j + nj * k;
@@ -138,10 +159,12 @@ void EulerSolver::update_transformation() {
       } else {
         psi_eta = 0.5 * (psi_[i + nj] - psi_[i - nj]);
       }
+      const double psi_xi = frames_differ_ ? 0.5 * (psi_of(j, jp) - psi_of(j, jm))
+                                           : 0.5 * (psi_[jp] - psi_[jm]);
       // The elastic part has no stream function: its divergence is the change of the cell
-      // areas, which step() integrates from it (the discrete geometric conservation law).
+      // areas too.
       ut_[i] = psi_eta + m.xi_x[i] * xdot_[i] + m.xi_y[i] * ydot_[i];
-      vt_[i] = -0.5 * (psi_[jp] - psi_[jm]) + m.eta_x[i] * xdot_[i] + m.eta_y[i] * ydot_[i];
+      vt_[i] = -psi_xi + m.eta_x[i] * xdot_[i] + m.eta_y[i] * ydot_[i];
     }
   }
 }
@@ -694,19 +717,17 @@ EulerSolver::StepResult EulerSolver::step(FlowState& s, const FlowState& now,
     }
   }
   // Cell areas at t^(n+1): the discrete geometric conservation law, the same three-point
-  // backward scheme applied to dJ^-1/dt = delta_xi(J^-1 U_g) + delta_eta(J^-1 V_g) with the
-  // elastic grid velocity's contravariant components (the frames' part is divergence-free),
-  // so that a uniform state has a zero unsteady residual R* on a deforming grid.
+  // backward scheme applied to dJ^-1/dt = delta_xi(J^-1 U_t) + delta_eta(J^-1 V_t) with the
+  // transformation fluxes of update_transformation (the elastic motion's and that of lines
+  // moving differently from their neighbours; a common rigid motion's part is zero
+  // identically), so that a uniform state has a zero unsteady residual R*.
   vol_ = vol_now_;
-  if (deforming_) {
-    const grid::Metrics& m = metrics_;
+  if (deforming_ || frames_differ_) {
     for (int k = 1; k < nk_ - 1; ++k) {
       for (int j = 0; j < nj_; ++j) {
         const int i = j + nj_ * k;
         const int jp = (j + 1) % nj_ + nj_ * k, jm = (j + nj_ - 1) % nj_ + nj_ * k;
-        const auto ug = [&](int c) { return m.xi_x[c] * xdot_[c] + m.xi_y[c] * ydot_[c]; };
-        const auto vg = [&](int c) { return m.eta_x[c] * xdot_[c] + m.eta_y[c] * ydot_[c]; };
-        const double div = 0.5 * (ug(jp) - ug(jm)) + 0.5 * (vg(i + nj_) - vg(i - nj_));
+        const double div = 0.5 * (ut_[jp] - ut_[jm]) + 0.5 * (vt_[i + nj_] - vt_[i - nj_]);
         double v = (1.0 + 2.0 * phi) * vol_now_[i] + dt * div;
         if (before) v -= phi * vol_before_[i];
         vol_[i] = v / (1.0 + phi);

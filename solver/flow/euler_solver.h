@@ -8,9 +8,11 @@
 //   with a state that does not change when a fluid at rest is seen from moving frames.
 // - Residual R = -(delta_xi E + delta_eta F) + D + J^-1 S, the fluxes of eq. (7) written with
 //   the absolute variables and the relative contravariant velocities U^ = U - U_t, V^ = V - V_t
-//   of eq. (9), the transformation part taken as differences of the stream function psi of
-//   V_t (J^-1 U_t = psi_eta, J^-1 V_t = -psi_xi), so that its discrete divergence vanishes
-//   identically whatever the frames do; Pulliam's nonlinear 2nd/4th-difference dissipation D
+//   of eq. (9), the transformation part taken as differences of each line's stream function
+//   psi_j of V_t (J^-1 U_t = psi_eta, J^-1 V_t = -psi_xi), so that its discrete divergence
+//   vanishes identically for a rigid motion, and where neighbouring lines move differently
+//   is the rate at which the cells between them open, which the cell areas of step() follow
+//   (the discrete geometric conservation law; eq. 10's -rho div V_t); Pulliam's nonlinear 2nd/4th-difference dissipation D
 //   (notes sec. 4) on the state; S = -omega_j x (rho V), the turning of frame j's basis (eq. 10
 //   in these variables).
 // - The implicit operator is the paper's, in its relative variables: the diagonal
@@ -185,9 +187,9 @@ class EulerSolver {
   // step the implicit operator uses (local, or the dual-time step of step()).
   std::vector<double> jac_, norm_xi_, norm_eta_, h_local_, h_;
   // Per point, set with the frames: r^ from its frame's origin, V_t (eq. 3) and |V_t|^2 in its
-  // frame's basis, the stream function psi of V_t in grid coordinates, and the transformation
-  // contravariant velocities J^-1 U_t = psi_eta, J^-1 V_t = -psi_xi (central differences,
-  // like the metrics).
+  // frame's basis, the stream function psi_j of V_t in grid coordinates, and the
+  // transformation contravariant velocities J^-1 U_t = psi_eta, J^-1 V_t = -psi_xi (central
+  // differences, like the metrics; update_transformation) plus the elastic motion's.
   std::vector<double> rx_, ry_, vtx_, vty_, vt2_, psi_, ut_, vt_;
   // V_t of the frames the last step ended on (or reframe set), and the weight r_wall / r with
   // which step() carries the fluid with the wall's change of V_t in its first guess.
@@ -196,6 +198,8 @@ class EulerSolver {
   // time levels n+1 (being solved), n and n-1 (the geometric ones unless deforming).
   std::vector<double> xdot_, ydot_, vol_, vol_now_, vol_before_;
   bool deforming_ = false;
+  bool frames_differ_ = false;  // some line's frame moves differently from line 0's
+  std::vector<double> frame_wx_, frame_wy_;  // per line j: W = V_j - omega x r_o
   std::vector<FrameMotion> frames_;
   bool moving_ = false;  // some frame has a velocity, acceleration or rotation
   bool time_accurate_ = false;  // set by step() and reframe(): wall density from entropy

@@ -19,7 +19,8 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-TEST(FlexibleFlow, StiffSkinIsTheTypicalSection) {
+// Both coupling methods, against the same typical section.
+void expect_stiff_skin_is_the_typical_section(bool integrated) {
   const grid::StructuredGrid g = grid::make_ogrid(grid::naca4("0012"), grid::OGridSettings{});
   // Units: chord 1, skin mass 1, omega_alpha = 1. The section: M 0.5, U* 4, mu 100,
   // omega_h / omega_alpha 0.2 (the pitch-plunge-u4 preset's flow and frequencies).
@@ -40,13 +41,10 @@ TEST(FlexibleFlow, StiffSkinIsTheTypicalSection) {
   fs.pressure_scale = rho_inf * a_inf * a_inf;
   fs.dt = 2.0 * std::numbers::pi / omega_alpha / 100.0;  // 100 steps per pitch period
   fs.steps = 200;                                        // two periods
-  // Lin's original method: every line on the shear panel's frame, the (tiny) deformation in
-  // eq. (50). With every line on its element's frame (the integrated method) this run
-  // diverges at the trailing edge at t = 13 (step 53): the stiff skin's undamped
-  // high-frequency vibration gives neighbouring elements angular rates that differ by up to
-  // 100% of the rigid rate, and their lines' transformation velocities then differ by
-  // d_omega x r, largest at the 20-chord far field (docs/moving-frames.md).
-  fs.integrated = false;
+  // The integrated method: every line on its element's frame, the (tiny) elastic offsets in
+  // eq. (50); or Lin's original: every line on the shear panel's frame, the whole (tiny)
+  // deformation in eq. (50).
+  fs.integrated = integrated;
   const structure::BeamState released = structure::rigid_body_state(skin, -5.0 * kDeg, {0, 0});
   const FlexibleFlowResult flex =
       simulate_flexible_flow(g, 1.4, skin, released, flow::SteadySettings{}, fs);
@@ -77,10 +75,10 @@ TEST(FlexibleFlow, StiffSkinIsTheTypicalSection) {
     worst_energy = std::max(worst_energy, std::abs(a.energy - e0 - a.work));
     energy_scale = std::max(energy_scale, a.energy);
   }
-  std::printf("stiff skin vs typical section (x_alpha %.4f, r_alpha^2 %.4f), two periods: "
+  std::printf("%s method: stiff skin vs typical section (x_alpha %.4f, r_alpha^2 %.4f), two periods: "
               "max |d alpha| %.4f deg, max |d h| %.2e c; alpha at the end %.4f vs %.4f deg; "
               "skin energy change - work of the loads: %.1e of the energy\n",
-              section.x_alpha, section.r_alpha_sq, worst_alpha, worst_h,
+              integrated ? "integrated" : "original", section.x_alpha, section.r_alpha_sq, worst_alpha, worst_h,
               flex.samples.back().alpha_deg, rigid.samples.back().alpha_deg,
               worst_energy / energy_scale);
   // 2% of the 5 deg release: the two differ by the integrator (ICEC against the trapezoidal
@@ -92,6 +90,14 @@ TEST(FlexibleFlow, StiffSkinIsTheTypicalSection) {
   // Acceptance 3 of the flexible issue: the skin's energy change is the work of the loads
   // it received, within 1% (ICEC with the held load makes it exact to the Newton tolerance).
   EXPECT_LT(worst_energy / energy_scale, 1e-2);
+}
+
+TEST(FlexibleFlow, StiffSkinIsTheTypicalSectionIntegrated) {
+  expect_stiff_skin_is_the_typical_section(true);
+}
+
+TEST(FlexibleFlow, StiffSkinIsTheTypicalSectionOriginal) {
+  expect_stiff_skin_is_the_typical_section(false);
 }
 
 }  // namespace

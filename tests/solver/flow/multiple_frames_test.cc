@@ -3,8 +3,9 @@
 // its own frame with a smooth random translation and rotation, stays at rest. Bound 1e-10 on
 // the absolute velocity after 200 steps (the issue's). What makes it hold to round-off
 // (euler_solver.h): the state is the absolute velocity, which is zero in every basis; the
-// transformation fluxes are differences of the stream function of V_t, whose discrete
-// divergence is zero whatever the frames do; the turning of each basis acts on V = 0.
+// transformation fluxes are differences of each line's stream function of V_t, and where
+// neighbouring lines move differently their discrete divergence changes the cell areas by the
+// discrete geometric conservation law; the turning of each basis acts on V = 0.
 //
 // The wall and far-field conditions are held (SteadySettings::hold_boundaries): a moving
 // wall rightly sets a fluid at rest in motion, and this test is of the interior scheme, the
@@ -14,6 +15,7 @@
 // fluid at rest (a converged sub-iteration would hide an inexact one).
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -25,13 +27,16 @@
 namespace aeroel::flow {
 namespace {
 
-// One line's frame: rotation theta(t) and origin r_o(t) (inertial), each a sum of two
-// sinusoids with random amplitudes, frequencies and phases; the frame's velocity,
-// acceleration and angular rates are their exact derivatives.
+// One line's frame, as a skin element's: its origin (the line's wall point) rides on a
+// rigid body that turns by theta(t) about the quarter chord and translates by (x(t), y(t)),
+// each a sum of two sinusoids with random amplitudes, frequencies and phases, and the frame
+// itself turns by (1 + turn) theta(t), its own share of rotation about its origin. The
+// frame's velocity, acceleration and angular rates are the exact derivatives.
 struct RandomFrame {
   double theta[2], w_theta[2], ph_theta[2];
   double x[2], w_x[2], ph_x[2], y[2], w_y[2], ph_y[2];
-  double origin_hat_x, origin_hat_y;
+  double turn = 0.0;
+  double origin_hat_x = 0.0, origin_hat_y = 0.0;
 
   static double f(const double* a, const double* w, const double* ph, double t, int d) {
     double s = 0.0;
@@ -43,16 +48,26 @@ struct RandomFrame {
   }
 
   FrameMotion at(double t) const {
+    const double pivot_x = 0.25, pivot_y = 0.0;
+    const double th = f(theta, w_theta, ph_theta, t, 0), th1 = f(theta, w_theta, ph_theta, t, 1),
+                 th2 = f(theta, w_theta, ph_theta, t, 2);
     FrameMotion fm;
-    fm.angle = f(theta, w_theta, ph_theta, t, 0);
-    fm.omega = f(theta, w_theta, ph_theta, t, 1);
-    fm.omega_dot = f(theta, w_theta, ph_theta, t, 2);
+    fm.angle = (1.0 + turn) * th;
+    fm.omega = (1.0 + turn) * th1;
+    fm.omega_dot = (1.0 + turn) * th2;
     fm.origin_hat_x = origin_hat_x;
     fm.origin_hat_y = origin_hat_y;
-    fm.origin_x = origin_hat_x + f(x, w_x, ph_x, t, 0);
-    fm.origin_y = origin_hat_y + f(y, w_y, ph_y, t, 0);
-    const auto v = fm.to_frame(f(x, w_x, ph_x, t, 1), f(y, w_y, ph_y, t, 1));
-    const auto a = fm.to_frame(f(x, w_x, ph_x, t, 2), f(y, w_y, ph_y, t, 2));
+    // The origin: pivot + translation + R(theta) d, d from the pivot; R' d = R (-d_y, d_x).
+    const double c = std::cos(th), sn = std::sin(th);
+    const double dx = origin_hat_x - pivot_x, dy = origin_hat_y - pivot_y;
+    const double rdx = c * dx - sn * dy, rdy = sn * dx + c * dy;  // R d
+    fm.origin_x = pivot_x + f(x, w_x, ph_x, t, 0) + rdx;
+    fm.origin_y = pivot_y + f(y, w_y, ph_y, t, 0) + rdy;
+    const double vx = f(x, w_x, ph_x, t, 1) - th1 * rdy, vy = f(y, w_y, ph_y, t, 1) + th1 * rdx;
+    const double ax = f(x, w_x, ph_x, t, 2) - th2 * rdy - th1 * th1 * rdx;
+    const double ay = f(y, w_y, ph_y, t, 2) + th2 * rdx - th1 * th1 * rdy;
+    const auto v = fm.to_frame(vx, vy);
+    const auto a = fm.to_frame(ax, ay);
     fm.vx = v[0];
     fm.vy = v[1];
     fm.ax = a[0];
@@ -68,23 +83,32 @@ TEST(MultipleFrames, FluidAtRestStaysAtRestWithAFramePerLine) {
   const FlowConditions rest{0.0, 0.0, 1.4};  // Mach 0: the fluid is at rest
   EulerSolver solver(g, rest, settings);
 
-  // Rotations up to ~0.3 rad and translations up to ~0.6 chords, periods 10 to 60 c/a_inf,
-  // independent from line to line; each frame's origin is its line's wall point.
+  // The body's motion: rotations up to ~0.3 rad and translations up to ~0.6 chords, periods
+  // 10 to 60 c/a_inf. Each line's frame turns by up to 30% more or less than the body,
+  // varying smoothly around the airfoil (three harmonics in j), so that neighbouring lines
+  // turn apart and the cells between them open and close, as the skin's elements make them.
+  // (Independent motions of neighbouring lines, 0.6 chords apart where the cells are 0.002
+  // thick, would turn the cells inside out: no consistent scheme keeps a fluid at rest there.)
   std::mt19937 rng(20261213);
   std::uniform_real_distribution<double> amp(-0.15, 0.15), freq(0.1, 0.6), phase(0.0, 6.283);
-  std::vector<RandomFrame> motion(g.nj);
+  RandomFrame body;
+  for (int c = 0; c < 2; ++c) {
+    body.theta[c] = amp(rng);
+    body.x[c] = 2.0 * amp(rng);
+    body.y[c] = 2.0 * amp(rng);
+    body.w_theta[c] = freq(rng);
+    body.w_x[c] = freq(rng);
+    body.w_y[c] = freq(rng);
+    body.ph_theta[c] = phase(rng);
+    body.ph_x[c] = phase(rng);
+    body.ph_y[c] = phase(rng);
+  }
+  const double harmonic_phase[3] = {phase(rng), phase(rng), phase(rng)};
+  std::vector<RandomFrame> motion(g.nj, body);
   for (int j = 0; j < g.nj; ++j) {
     RandomFrame& m = motion[j];
-    for (int c = 0; c < 2; ++c) {
-      m.theta[c] = amp(rng);
-      m.x[c] = 2.0 * amp(rng);
-      m.y[c] = 2.0 * amp(rng);
-      m.w_theta[c] = freq(rng);
-      m.w_x[c] = freq(rng);
-      m.w_y[c] = freq(rng);
-      m.ph_theta[c] = phase(rng);
-      m.ph_x[c] = phase(rng);
-      m.ph_y[c] = phase(rng);
+    for (int h = 1; h <= 3; ++h) {
+      m.turn += 0.1 * std::cos(2.0 * std::numbers::pi * h * j / g.nj + harmonic_phase[h - 1]);
     }
     m.origin_hat_x = g.x[j];
     m.origin_hat_y = g.y[j];
@@ -105,6 +129,13 @@ TEST(MultipleFrames, FluidAtRestStaysAtRestWithAFramePerLine) {
     vt_max = std::max(vt_max, std::hypot(f.vx, f.vy) + std::abs(f.omega) * 20.0);
   }
   EXPECT_GT(vt_max, 0.1);
+  // And the lines move differently: the largest difference of neighbours' angular rates.
+  double d_omega = 0.0;
+  for (int j = 0; j < g.nj; ++j) {
+    d_omega = std::max(d_omega, std::abs(solver.frames()[j].omega -
+                                         solver.frames()[(j + 1) % g.nj].omega));
+  }
+  EXPECT_GT(d_omega, 1e-4);
 
   FlowState now = state, before = state;
   const double dt = 0.1;
@@ -125,8 +156,9 @@ TEST(MultipleFrames, FluidAtRestStaysAtRestWithAFramePerLine) {
     worst_pressure = std::max(worst_pressure, std::abs(p - p_rest));
   }
   std::printf("after 200 steps (3 sub-iterations each, dt = %.2f): max |V| %.2e, "
-              "max |rho - 1| %.2e, max |p - p_inf| %.2e; max |V_t| ~ %.2f\n",
-              dt, worst_velocity, worst_density, worst_pressure, vt_max);
+              "max |rho - 1| %.2e, max |p - p_inf| %.2e; max |V_t| ~ %.2f, neighbours' "
+              "angular rates differ by up to %.1e\n",
+              dt, worst_velocity, worst_density, worst_pressure, vt_max, d_omega);
   EXPECT_LT(worst_velocity, 1e-10);
   EXPECT_LT(worst_density, 1e-10);
   EXPECT_LT(worst_pressure, 1e-10);
