@@ -253,6 +253,18 @@ aeroelastic::FlexibleFlowSettings flexible_flow_settings(const FlexibleCase& c) 
   return s;
 }
 
+aeroelastic::StaticFlexibleSettings static_flexible_settings(const FlexibleCase& c) {
+  const aeroelastic::FlexibleFlowSettings f = flexible_flow_settings(c);
+  aeroelastic::StaticFlexibleSettings s;
+  s.flow = flow::FlowConditions{c.mach, c.alpha_flow_rad, c.gamma};
+  s.scales = f.scales;
+  s.pressure_scale = f.pressure_scale;
+  s.p_inside = f.p_inside;
+  s.grid = c.grid;
+  s.numerics = c.numerics;
+  return s;
+}
+
 structure::TypicalSection rigid_section(const FlexibleCase& c, const structure::FlexibleAirfoil& skin) {
   structure::TypicalSection s;
   const double m = skin.mass, b = c.semichord();

@@ -25,6 +25,7 @@
 #include "api/errors.h"
 #include "solver/aeroelastic/flexible_flow.h"
 #include "solver/aeroelastic/section_flow.h"
+#include "solver/aeroelastic/static_flexible.h"
 #include "solver/flow/euler_solver.h"
 #include "solver/grid/airfoil.h"
 #include "solver/grid/ogrid.h"
@@ -85,6 +86,9 @@ double pitch_frequency(const structure::FlexibleAirfoil& skin);
 
 // The inputs of the two solvers.
 aeroelastic::FlexibleFlowSettings flexible_flow_settings(const FlexibleCase& c);
+// The static aeroelastic reference on regenerated grids (static_flexible.h), same flow,
+// grid and numerics.
+aeroelastic::StaticFlexibleSettings static_flexible_settings(const FlexibleCase& c);
 // The rigid counterpart: eq. (22)'s section with x_alpha = S/(m b), r_alpha^2 = I/(m b^2),
 // mu = m/(pi rho b^2), omega_h/omega_alpha = sqrt(K_h/m)/sqrt(K_alpha/I) and U*, stepped
 // with the flexible run's dt.

@@ -27,3 +27,9 @@ target_link_libraries(grid_convergence PRIVATE aeroel_solver)
 # "The flexible airfoil").
 add_executable(bench_flexible bench_flexible.cc)
 target_link_libraries(bench_flexible PRIVATE aeroel_api)
+
+# Not under ctest (a few minutes): the static aeroelastic equilibrium of the fixed flexible
+# presets on regenerated grids, the reference for the coupling methods (README, "The
+# flexible airfoil"; docs/flexible-airfoil.md).
+add_executable(static_flexible static_flexible.cc)
+target_link_libraries(static_flexible PRIVATE aeroel_api)

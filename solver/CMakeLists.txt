@@ -18,6 +18,7 @@ add_library(aeroel_solver
   aeroelastic/section_flow.cc
   aeroelastic/skin_frames.cc
   aeroelastic/flexible_flow.cc
+  aeroelastic/static_flexible.cc
   aeroelastic/theodorsen.cc
   aeroelastic/flutter_search.cc
 )

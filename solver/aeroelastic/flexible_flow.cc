@@ -13,11 +13,6 @@ namespace {
 using structure::BeamState;
 using structure::Vec2;
 
-Vec2 rotate(double angle, const Vec2& v) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
-}
-
 // Everything the fluid takes from one skin state: the lines' frames and their eq. (50) wall
 // offsets and offset rates (flow units).
 class FluidView {
@@ -80,36 +75,10 @@ class FluidView {
   }
 
  private:
-  // The shear panel's upper element: the rigid-body frame of the original method.
-  structure::ElementFrame panel(const BeamState& s) const {
-    return structure::element_frame(skin_, s, skin_.panel_elements[0]);
-  }
+  structure::ElementFrame panel(const BeamState& s) const { return panel_frame(skin_, s); }
 
-  // Wall offsets in chords, each in its line's frame basis.
   void offsets(const BeamState& s, std::vector<double>& dx, std::vector<double>& dy) const {
-    const double L = settings_.scales.length;
-    if (settings_.integrated) {
-      for (std::size_t j = 0; j < wall_.size(); ++j) {
-        const Vec2 o = structure::elastic_offset(skin_, s, wall_[j]);
-        dx[j] = o.x() / L;
-        dy[j] = o.y() / L;
-      }
-      return;
-    }
-    // Original method: the wall point's whole departure from the rigid-body position.
-    const structure::ElementFrame p = panel(s);
-    for (std::size_t j = 0; j < wall_.size(); ++j) {
-      const structure::SurfacePoint& sp = wall_[j];
-      const structure::ElementFrame ef = structure::element_frame(skin_, s, sp.element);
-      const auto& e = skin_.model.elements[sp.element];
-      const Vec2 x1 = skin_.model.nodes[e.node1], x2 = skin_.model.nodes[e.node2];
-      const Vec2 x = x1 + sp.s * (x2 - x1);
-      const Vec2 now = ef.origin + rotate(ef.angle, x - x1 + structure::elastic_offset(skin_, s, sp));
-      const Vec2 rigid = p.origin + rotate(p.angle, x - p.origin_hat);
-      const Vec2 o = rotate(-p.angle, now - rigid);
-      dx[j] = o.x() / L;
-      dy[j] = o.y() / L;
-    }
+    wall_offsets(skin_, s, wall_, settings_.scales, settings_.integrated, dx, dy);
   }
 
   const structure::FlexibleAirfoil& skin_;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 namespace aeroel::aeroelastic {
 
 std::vector<structure::SurfacePoint> attach_wall(const structure::FlexibleAirfoil& skin,
@@ -50,6 +52,35 @@ std::vector<flow::FrameMotion> line_frames(const structure::FlexibleAirfoil& ski
     done[e] = static_cast<int>(j);
   }
   return frames;
+}
+
+structure::ElementFrame panel_frame(const structure::FlexibleAirfoil& skin,
+                                    const structure::BeamState& state) {
+  return structure::element_frame(skin, state, skin.panel_elements[0]);
+}
+
+void wall_offsets(const structure::FlexibleAirfoil& skin, const structure::BeamState& state,
+                  const std::vector<structure::SurfacePoint>& wall, const FlowScales& scales,
+                  bool integrated, std::vector<double>& dx, std::vector<double>& dy) {
+  const double L = scales.length;
+  dx.resize(wall.size());
+  dy.resize(wall.size());
+  const structure::ElementFrame panel = panel_frame(skin, state);
+  const Eigen::Rotation2Dd back(-panel.angle), turn(panel.angle);
+  for (std::size_t j = 0; j < wall.size(); ++j) {
+    const structure::SurfacePoint& sp = wall[j];
+    structure::Vec2 o;
+    if (integrated) {
+      o = structure::elastic_offset(skin, state, sp);
+    } else {
+      const auto& e = skin.model.elements[sp.element];
+      const structure::Vec2 x = skin.model.nodes[e.node1] + sp.s * e.X21;
+      const structure::Vec2 rigid = panel.origin + turn * (x - panel.origin_hat);
+      o = back * (structure::current_position(skin, state, sp) - rigid);
+    }
+    dx[j] = o.x() / L;
+    dy[j] = o.y() / L;
+  }
 }
 
 }  // namespace aeroel::aeroelastic

@@ -38,4 +38,17 @@ std::vector<flow::FrameMotion> line_frames(const structure::FlexibleAirfoil& ski
                                            const std::vector<structure::SurfacePoint>& wall,
                                            const FlowScales& scales);
 
+// The shear panel's upper element's frame: the airfoil's rigid-body motion (alpha, h), on
+// which the original method puts every line.
+structure::ElementFrame panel_frame(const structure::FlexibleAirfoil& skin,
+                                    const structure::BeamState& state);
+
+// The wall offsets of eq. (50), in chords and each in its line's frame basis: with
+// `integrated`, each wall point's elastic offset from its element's frame; otherwise (the
+// original method) its whole departure from where the panel's rigid-body motion would carry
+// it, in the panel's basis.
+void wall_offsets(const structure::FlexibleAirfoil& skin, const structure::BeamState& state,
+                  const std::vector<structure::SurfacePoint>& wall, const FlowScales& scales,
+                  bool integrated, std::vector<double>& dx, std::vector<double>& dy);
+
 }  // namespace aeroel::aeroelastic

@@ -273,6 +273,14 @@ Vec2 elastic_offset(const FlexibleAirfoil& airfoil, const BeamState& state, Surf
   return point.s * kin.local[0] * e0 + w * perp(e0);
 }
 
+Vec2 current_position(const FlexibleAirfoil& airfoil, const BeamState& state, SurfacePoint point) {
+  const ElementFrame ef = element_frame(airfoil, state, point.element);
+  const BeamElement& el = airfoil.model.elements[point.element];
+  const Vec2 x = airfoil.model.nodes[el.node1] + point.s * el.X21;
+  return ef.origin + Eigen::Rotation2Dd(ef.angle) *
+                         (x - ef.origin_hat + elastic_offset(airfoil, state, point));
+}
+
 std::vector<Vec2> rigid_body_positions(const FlexibleAirfoil& airfoil, const BeamState& state) {
   const ElementFrame panel = element_frame(airfoil, state, airfoil.panel_elements[0]);
   const Eigen::Rotation2Dd turn(panel.angle);

@@ -138,6 +138,10 @@ ElementFrame element_frame(const FlexibleAirfoil& airfoil, const BeamState& stat
 // projection.
 Vec2 elastic_offset(const FlexibleAirfoil& airfoil, const BeamState& state, SurfacePoint point);
 
+// Where `state` holds the material point `point`: its element's corotated frame carrying the
+// point's undeformed place plus its elastic offset.
+Vec2 current_position(const FlexibleAirfoil& airfoil, const BeamState& state, SurfacePoint point);
+
 // Where the rigid-body motion of the shear panel (the upper panel element's corotated frame,
 // the airfoil's alpha and h) alone would carry each skin node, in chain order: the current
 // positions minus these are the elastic deformation of paper Fig. 19-21 and 24-25.

@@ -6,8 +6,8 @@
 // under suction, "in tension", and distend; at 5 deg the upper distends and the lower, under
 // the higher pressure, contracts. And the energy balance: the skin's energy change is the
 // work of the loads it received (ICEC with the load held over each step).
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -65,6 +65,44 @@ TEST(FlexibleFixed, UpperDistendsAndLowerContractsAtFiveDegrees) {
   EXPECT_GT(r.deflection.upper_final, 0.0);
   EXPECT_LT(r.deflection.lower_final, 0.0);
   EXPECT_LT(std::abs(r.energy_change - r.work), 0.01 * std::abs(r.work));
+}
+
+// Acceptance 7's reference: the static aeroelastic equilibrium of flexible-fixed-a0 on grids
+// regenerated around the deformed skin (static_flexible.h), where every geometric effect of
+// the deformation is in the grid. The original method's view of that settled shape (the
+// fixed grid on the panel's frame, the whole deformation in eq. 50's metrics update) must give
+// the flow the same loads: the skin's equilibrium under them within 1% of the reference. The
+// bound: eq. (50) moves the same wall points as the regenerated grid and only spreads the
+// 0.08%-chord deformation differently into the field, so the loads differ by a small fraction
+// of the deformation's own effect on them; measured 0.01%. The integrated method's view
+// (lines on their elements' frames, velocities of neighbouring lines differenced in their own
+// bases, the paper's approximation) is printed, not asserted: 11% too small.
+TEST(FlexibleFixed, OriginalMethodGivesTheRegeneratedGridsLoads) {
+  const FlexibleCase c =
+      std::get<FlexibleCase>(parse_case(preset("flexible-fixed-a0").value()).value().body);
+  const structure::FlexibleAirfoil skin = make_skin(c);
+  const aeroelastic::StaticFlexibleSettings settings = static_flexible_settings(c);
+  const aeroelastic::StaticFlexibleResult reference = aeroelastic::static_flexible_equilibrium(
+      skin, c.airfoil(), structure::rigid_body_state(skin, 0.0, {0, 0}), settings);
+  ASSERT_TRUE(reference.converged);
+  const structure::SurfaceDeflection ref = reference.passes.back().deflection;
+  const double L = c.skin.chord;
+  EXPECT_GT(ref.upper, 0.0);  // both distend, as the coupled run (acceptance 4)
+  EXPECT_GT(ref.lower, 0.0);
+  const grid::StructuredGrid g = grid::make_ogrid(c.airfoil(), c.grid);
+  double error[2];
+  for (const bool integrated : {true, false}) {
+    const aeroelastic::CouplingView v =
+        aeroelastic::coupling_view(skin, g, reference.state, settings, integrated);
+    const structure::SurfaceDeflection d = structure::mean_normal_deflection(
+        skin, aeroelastic::static_equilibrium(skin, reference.state, v.loads));
+    error[integrated] = std::max(std::abs(d.upper / ref.upper - 1.0), std::abs(d.lower / ref.lower - 1.0));
+    std::printf("%s view: upper %+.6f, lower %+.6f c against %+.6f, %+.6f c on regenerated "
+                "grids (%zu passes): %.2f%%\n",
+                integrated ? "integrated" : "original", d.upper / L, d.lower / L, ref.upper / L,
+                ref.lower / L, reference.passes.size(), 100.0 * error[integrated]);
+  }
+  EXPECT_LT(error[false], 0.01);
 }
 
 // Acceptance 5: flexible-pp-u2.42 at its step, at half the step and with twice the skin
