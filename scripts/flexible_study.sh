@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # The flexible-airfoil study of paper sec. VII (README, docs/flexible-airfoil.md): every
 # flexible preset, each pitch/plunge one also as a rigid airfoil ("structure.type": "rigid"),
-# the fixed ones and flexible-pp-u2.42 also with the integrated coupling, and
-# flexible-pp-u1.81 with the trapezoidal rule, two runs at a time; then the figures in
-# docs/flexible/ and a table of the classifications on stdout. About 10 minutes on two cores.
+# every one but the 10-degree release also with the integrated coupling, and
+# flexible-pp-u1.81 with the trapezoidal rule, two runs at a time; the static reference on
+# regenerated grids (build/bench/static_flexible, into out/flexible/static.txt); then the
+# figures in docs/flexible/ and a table of the classifications on stdout. About 15 minutes
+# on two cores.
 # Needs a build.
 set -uo pipefail
 cd "$(dirname "$0")/.."
@@ -21,12 +23,18 @@ for u in 1.19 1.81 2.42 2.51 2.42-d10; do
   jobs+=("$p|$p|")
   jobs+=("$p|$p-rigid|--set structure.type=rigid")
 done
-jobs+=("flexible-pp-u2.42|flexible-pp-u2.42-integrated|--set coupling.method=integrated")
+for u in 1.19 1.81 2.42 2.51; do
+  p=flexible-pp-u$u
+  jobs+=("$p|$p-integrated|--set coupling.method=integrated")
+done
 jobs+=("flexible-pp-u1.81|flexible-pp-u1.81-trapezoidal|--set structure.integrator=trapezoidal")
 printf '%s\n' "${jobs[@]}" | xargs -P 2 -I{} bash -c '
   IFS="|" read -r preset dir extra <<< "{}"
   '"$aeroel"' run --preset "$preset" $extra --out '"$out"'/"$dir" > '"$out"'/"$dir".log 2>&1
   echo "$dir: exit $?"'
+[ -x build/bench/static_flexible ] || scripts/build.sh
+build/bench/static_flexible > $out/static.txt 2>&1
+grep -E "converged|method shows" $out/static.txt
 python3 scripts/plot_flexible.py shapes $out/flexible-fixed-a0 --amplify 10 --out docs/flexible/fixed-a0-shapes.svg
 python3 scripts/plot_flexible.py shapes $out/flexible-fixed-a5 --amplify 10 --out docs/flexible/fixed-a5-shapes.svg
 python3 scripts/plot_flexible.py normal $out/flexible-fixed-a0 --out docs/flexible/fixed-a0-normal.svg
