@@ -176,8 +176,12 @@ ResponseAnalysis analyze_response(const std::vector<double>& t, const std::vecto
   double sum = 0.0;
   for (double v : peak_v) sum += v;
   // What is left of a response decayed below 1% of its release (on the flexible skin, its
-  // high-frequency vibration) is no limit cycle, whatever the fitted rate says.
-  const bool decayed = sum / r.peaks < 0.01 * std::abs(alpha_deg.front() - mean);
+  // high-frequency vibration) is no limit cycle, whatever the fitted rate says; nor is an
+  // oscillation below 1e-4 deg, the quiver of a skin held by stiff springs (the fixed
+  // flexible presets: 1e-9 to 1e-5 deg), released from rest at zero.
+  const double mean_peak = sum / r.peaks;
+  const bool decayed =
+      mean_peak < 0.01 * std::abs(alpha_deg.front() - mean) || mean_peak < 1e-4;
   if (std::abs(per_period) < 0.01 && !decayed) {
     r.classification = "limit_cycle";
     r.lco_amplitude_deg = sum / r.peaks;

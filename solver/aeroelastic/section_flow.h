@@ -88,7 +88,7 @@ SectionFlowResult simulate_section_flow(const grid::StructuredGrid& grid, double
 // through log(peak) against t gives sigma, their spacing the frequency. Classification:
 // |sigma| T_osc below 0.01 (under 1% per period) is a limit cycle, with the mean peak as
 // its amplitude; otherwise damped or divergent by the sign of sigma. A record whose mean
-// peak has fallen below 1% of |alpha(0) - mean| is damped. A run stopped at the
+// peak has fallen below 1% of |alpha(0) - mean|, or below 1e-4 deg, is damped. A run stopped at the
 // alpha limit is divergent; its sigma is then the mean growth rate of |alpha| from release,
 // ln(|alpha_end| / |alpha_0|) / t_end, and the window is the whole record.
 ResponseAnalysis analyze_response(const std::vector<double>& t, const std::vector<double>& alpha_deg,

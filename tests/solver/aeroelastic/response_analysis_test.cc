@@ -43,5 +43,21 @@ TEST(ResponseAnalysis, ADecayedResponseUnderARippleIsDamped) {
   EXPECT_EQ(r.lco_amplitude_deg, 0.0);
 }
 
+TEST(ResponseAnalysis, AQuiverOfAHeldAirfoilIsNoLimitCycle) {
+  // Released from rest at zero (a fixed flexible preset: the panel held by stiff springs),
+  // alpha quivers by 1e-6 deg at a constant envelope: nothing to call a limit cycle. A
+  // cycle of 1e-3 deg from the same start still is one.
+  std::vector<double> t, quiver, small_cycle;
+  for (int n = 0; n <= 4000; ++n) {
+    t.push_back(0.05 * n);
+    quiver.push_back(1e-6 * std::sin(0.5 * t.back()));
+    small_cycle.push_back(1e-3 * std::sin(0.5 * t.back()));
+  }
+  EXPECT_EQ(analyze_response(t, quiver).classification, "damped");
+  const ResponseAnalysis cycle = analyze_response(t, small_cycle);
+  EXPECT_EQ(cycle.classification, "limit_cycle");
+  EXPECT_NEAR(cycle.lco_amplitude_deg, 1e-3, 1e-5);
+}
+
 }  // namespace
 }  // namespace aeroel::aeroelastic
