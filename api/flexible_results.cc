@@ -34,6 +34,42 @@ std::string skin_rows(double t_over_c_a, const structure::FlexibleAirfoil& skin,
   return rows;
 }
 
+std::string skin_vtp(const structure::FlexibleAirfoil& skin, const structure::BeamState& state) {
+  const std::vector<structure::Vec2> rigid = structure::rigid_body_positions(skin, state);
+  const double chord = skin.settings.chord;
+  const std::size_t n = skin.skin_nodes.size();
+  std::string points, displacement, index, connectivity;
+  char buffer[160];
+  for (std::size_t i = 0; i < n; ++i) {
+    const int node = skin.skin_nodes[i];
+    const structure::Vec2 x = skin.model.nodes[node] + state.p.segment<2>(3 * node);
+    std::snprintf(buffer, sizeof buffer, "%.10g %.10g 0\n", x.x() / chord, x.y() / chord);
+    points += buffer;
+    std::snprintf(buffer, sizeof buffer, "%.10g %.10g 0\n", (x.x() - rigid[i].x()) / chord,
+                  (x.y() - rigid[i].y()) / chord);
+    displacement += buffer;
+    index += std::to_string(i) + "\n";
+    connectivity += std::to_string(i) + " ";
+  }
+  connectivity += "0\n";  // closed at the trailing edge
+  const std::string count = std::to_string(n);
+  return "<?xml version=\"1.0\"?>\n"
+         "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n<PolyData>\n"
+         "<Piece NumberOfPoints=\"" + count + "\" NumberOfVerts=\"0\" NumberOfLines=\"1\" "
+         "NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
+         "<PointData Vectors=\"elastic_displacement\">\n"
+         "<DataArray type=\"Float64\" Name=\"elastic_displacement\" NumberOfComponents=\"3\" "
+         "format=\"ascii\">\n" + displacement + "</DataArray>\n"
+         "<DataArray type=\"Int32\" Name=\"node\" format=\"ascii\">\n" + index +
+         "</DataArray>\n</PointData>\n"
+         "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n" +
+         points + "</DataArray>\n</Points>\n"
+         "<Lines>\n<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n" +
+         connectivity + "</DataArray>\n"
+         "<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">\n" +
+         std::to_string(n + 1) + "\n</DataArray>\n</Lines>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+}
+
 void DeflectionRecord::add(const structure::SurfaceDeflection& d, double chord) {
   upper_final = d.upper / chord;
   lower_final = d.lower / chord;

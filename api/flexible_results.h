@@ -22,6 +22,12 @@ std::string skin_header();
 std::string skin_rows(double t_over_c_a, const structure::FlexibleAirfoil& skin,
                       const structure::BeamState& state);
 
+// skin.vtp: the skin of `state` as a closed VTK XML polyline (ParaView), in chords, with the
+// point arrays "elastic_displacement" (the position minus the rigid-body one of skin_rows;
+// Warp By Vector with a scale factor of 10 draws the paper's Fig. 19-21 and 24-25) and
+// "node" (the chain index).
+std::string skin_vtp(const structure::FlexibleAirfoil& skin, const structure::BeamState& state);
+
 // Mean outward normal deflections of the skin over a run (structure::mean_normal_deflection).
 struct DeflectionRecord {
   double upper_final = 0.0, lower_final = 0.0;  // at the last step, chords

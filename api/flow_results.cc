@@ -16,15 +16,15 @@ void append(std::string& out, const char* format, double value) {
   out += buffer;
 }
 
-// Points in VTK order (j fastest, the ring closed by j = nj), as "x y 0" triples; `frame`,
-// if given, places them at their inertial positions.
-std::string vts_points(const grid::StructuredGrid& g, const flow::FrameMotion* frame) {
+// Points in VTK order (j fastest, the ring closed by j = nj), as "x y 0" triples; `frames`,
+// if given (one per line j), place them at their inertial positions.
+std::string vts_points(const grid::StructuredGrid& g, const std::vector<flow::FrameMotion>* frames) {
   std::string out;
   for (int k = 0; k < g.nk; ++k) {
     for (int jj = 0; jj <= g.nj; ++jj) {
       const int i = g.index(jj % g.nj, k);
-      const std::array<double, 2> p =
-          frame ? frame->position(g.x[i], g.y[i]) : std::array<double, 2>{g.x[i], g.y[i]};
+      const std::array<double, 2> p = frames ? (*frames)[jj % g.nj].position(g.x[i], g.y[i])
+                                             : std::array<double, 2>{g.x[i], g.y[i]};
       append(out, "%.9g ", p[0]);
       append(out, "%.9g 0\n", p[1]);
     }
@@ -39,9 +39,10 @@ std::string vts_header(const grid::StructuredGrid& g) {
          "<StructuredGrid WholeExtent=\"" + extent + "\">\n<Piece Extent=\"" + extent + "\">\n";
 }
 
-std::string vts_footer(const grid::StructuredGrid& g, const flow::FrameMotion* frame = nullptr) {
+std::string vts_footer(const grid::StructuredGrid& g,
+                       const std::vector<flow::FrameMotion>* frames = nullptr) {
   return "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n" +
-         vts_points(g, frame) +
+         vts_points(g, frames) +
          "</DataArray>\n</Points>\n</Piece>\n</StructuredGrid>\n</VTKFile>\n";
 }
 
@@ -189,8 +190,15 @@ std::string flow_vts(const grid::StructuredGrid& g, const flow::FlowState& state
 
 std::string flow_vts(const grid::StructuredGrid& g, const flow::FlowState& state,
                      const flow::FlowConditions& conditions, const flow::FrameMotion& frame) {
+  return flow_vts(g, state, conditions, std::vector<flow::FrameMotion>(g.nj, frame));
+}
+
+std::string flow_vts(const grid::StructuredGrid& g, const flow::FlowState& state,
+                     const flow::FlowConditions& conditions,
+                     const std::vector<flow::FrameMotion>& frames) {
   const double gamma = conditions.gamma, q_inf = 0.5 * conditions.mach * conditions.mach;
   const auto vt_at = [&](int i) {
+    const flow::FrameMotion& frame = frames[i % g.nj];
     return flow::transformation_velocity(frame, g.x[i] - frame.origin_hat_x,
                                          g.y[i] - frame.origin_hat_y);
   };
@@ -208,7 +216,7 @@ std::string flow_vts(const grid::StructuredGrid& g, const flow::FlowState& state
       u -= vt[0];
       v -= vt[1];
     }
-    return frame.to_inertial(u, v);
+    return frames[i % g.nj].to_inertial(u, v);
   };
   std::string out = vts_header(g) + "<PointData Scalars=\"density\" Vectors=\"velocity\">\n";
   out += vts_array(g, "density", 1, [&](int i, int) { return state.q[4 * i]; });
@@ -225,7 +233,7 @@ std::string flow_vts(const grid::StructuredGrid& g, const flow::FlowState& state
     return std::hypot(w[0], w[1]) / std::sqrt(gamma * p_at(i) / state.q[4 * i]);
   });
   out += vts_array(g, "cp", 1, [&](int i, int) { return (p_at(i) - 1.0 / gamma) / q_inf; });
-  return out + "</PointData>\n" + vts_footer(g, &frame);
+  return out + "</PointData>\n" + vts_footer(g, &frames);
 }
 
 }  // namespace aeroel::api

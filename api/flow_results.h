@@ -9,6 +9,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "api/errors.h"
 #include "api/flow_case.h"
@@ -50,5 +51,10 @@ std::string flow_vts(const grid::StructuredGrid& grid, const flow::FlowState& st
 // the airfoil; pressure from the relative energy of eq. (8).
 std::string flow_vts(const grid::StructuredGrid& grid, const flow::FlowState& state,
                      const flow::FlowConditions& conditions, const flow::FrameMotion& frame);
+// The same with one frame per grid line j (EulerSolver::set_frames): each line's points and
+// vectors through its own frame. With a deforming grid pass the solver's shape().
+std::string flow_vts(const grid::StructuredGrid& grid, const flow::FlowState& state,
+                     const flow::FlowConditions& conditions,
+                     const std::vector<flow::FrameMotion>& frames);
 
 }  // namespace aeroel::api

@@ -7,6 +7,7 @@
 
 #include "api/aeroelastic_results.h"
 #include "api/flexible_results.h"
+#include "api/flow_results.h"
 
 namespace aeroel::server {
 
@@ -79,6 +80,11 @@ RunOutcome run_flexible(const api::FlexibleCase& c, RunSink& sink) {
           if (s.step % c.skin_every == 0) skin_csv += api::skin_rows(t, skin, state);
         });
     sink.file("skin.csv", "text/csv", skin_csv);
+    sink.file("skin.vtp", "application/xml", api::skin_vtp(skin, r.final_state));
+    sink.file("flow.vts", "application/xml",
+              api::flow_vts(r.final_shape, r.final_flow,
+                            flow::FlowConditions{c.mach, c.alpha_flow_rad, c.gamma},
+                            r.final_frames));
     outcome.steps = r.samples.empty() ? 0 : r.samples.back().step;
     outcome.summary = api::flexible_summary(c, skin, r, deflection, seconds_since(start));
   } catch (const SolverError& e) {

@@ -207,6 +207,10 @@ FlexibleFlowResult simulate_flexible_flow(const grid::StructuredGrid& grid, doub
     f = loads(mid, now);
   }
   result.final_state = s;
+  result.final_flow = now;
+  result.final_shape = solver.shape();
+  result.final_frames = solver.frames();
+  result.final_flow_time = mid.t / settings.scales.time;
   std::vector<double> t_flow, alpha;
   for (const FlexibleFlowSample& sample : result.samples) {
     t_flow.push_back(sample.t / settings.scales.time);

@@ -72,6 +72,13 @@ struct FlexibleFlowResult {
   structure::BeamState final_state;
   // analyze_response of the panel's alpha against t in c/a_inf (section_flow.h).
   ResponseAnalysis response;
+  // The fluid at the end: its state at t^(n+1/2) of the last step (flow_time, c/a_inf), on
+  // the grid deformed by eq. (50) there, with each line's frame (the solver's shape() and
+  // frames()).
+  flow::FlowState final_flow;
+  grid::StructuredGrid final_shape;
+  std::vector<flow::FrameMotion> final_frames;
+  double final_flow_time = 0.0;
 };
 
 using FlexibleSampleCallback = std::function<void(const FlexibleFlowSample&,

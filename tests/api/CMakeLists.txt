@@ -27,10 +27,11 @@ add_test(NAME AeroelasticOutputs.ResponsePlotIsValidSvg
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(AeroelasticOutputs.ResponsePlotIsValidSvg PROPERTIES LABELS service)
 
-# A flexible run's outputs through the command line (summary, series.csv, skin.csv) and
-# scripts/plot_flexible.py on them, every SVG parsed as XML: 20 steps of flexible-fixed-a0,
-# and 16 steps of the pitch/plunge preset, flexible and rigid.
+# A flexible run's outputs through the command line (summary, series.csv, skin.csv, skin.vtp,
+# flow.vts) and scripts/plot_flexible.py on them, every SVG parsed as XML and the VTK files
+# checked by check_vts.py: 20 steps of flexible-fixed-a0 with each coupling method, and 16
+# steps of the pitch/plunge preset, flexible and rigid.
 add_test(NAME FlexibleOutputs.PlotsAreValidSvg
-  COMMAND sh -c "rm -rf flex_a0 flex_pp flex_pp_rigid && A=$<TARGET_FILE:aeroel> && P=${PROJECT_SOURCE_DIR}/scripts/plot_flexible.py && X='import sys, xml.dom.minidom as m; [m.parse(f) for f in sys.argv[1:]]' && $A run --preset flexible-fixed-a0 --set time.t_end_s=0.04 --out flex_a0 >/dev/null 2>&1 && $A run --preset flexible-pp-u1.19 --set time.periods=0.16 --out flex_pp >/dev/null 2>&1 && $A run --preset flexible-pp-u1.19 --set time.periods=0.16 --set structure.type=rigid --out flex_pp_rigid >/dev/null 2>&1 && test -s flex_a0/skin.csv && python3 $P shapes flex_a0 --amplify 10 --out flex_a0/shapes.svg && python3 $P normal flex_a0 --out flex_a0/normal.svg && python3 $P phase flex_pp flex_pp_rigid --out flex_pp/phase.svg && python3 $P compare flex_pp_rigid flex_pp --out flex_pp/compare.svg && python3 -c \"$X\" flex_a0/shapes.svg flex_a0/normal.svg flex_pp/phase.svg flex_pp/compare.svg"
+  COMMAND sh -c "rm -rf flex_a0 flex_a0_int flex_pp flex_pp_rigid && A=$<TARGET_FILE:aeroel> && P=${PROJECT_SOURCE_DIR}/scripts/plot_flexible.py && X='import sys, xml.dom.minidom as m; [m.parse(f) for f in sys.argv[1:]]' && $A run --preset flexible-fixed-a0 --set time.t_end_s=0.04 --out flex_a0 >/dev/null 2>&1 && $A run --preset flexible-pp-u1.19 --set time.periods=0.16 --out flex_pp >/dev/null 2>&1 && $A run --preset flexible-pp-u1.19 --set time.periods=0.16 --set structure.type=rigid --out flex_pp_rigid >/dev/null 2>&1 && $A run --preset flexible-fixed-a0 --set time.t_end_s=0.04 --set coupling.method=integrated --out flex_a0_int >/dev/null 2>&1 && test -s flex_a0/skin.csv && for d in flex_a0 flex_a0_int; do python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_vts.py $d/flow.vts density velocity relative_velocity pressure mach cp && python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_vts.py $d/skin.vtp elastic_displacement node || exit 1; done && python3 $P shapes flex_a0 --amplify 10 --out flex_a0/shapes.svg && python3 $P normal flex_a0 --out flex_a0/normal.svg && python3 $P phase flex_pp flex_pp_rigid --out flex_pp/phase.svg && python3 $P compare flex_pp_rigid flex_pp --out flex_pp/compare.svg && python3 -c \"$X\" flex_a0/shapes.svg flex_a0/normal.svg flex_pp/phase.svg flex_pp/compare.svg"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(FlexibleOutputs.PlotsAreValidSvg PROPERTIES LABELS service)
