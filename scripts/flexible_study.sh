@@ -4,7 +4,7 @@
 # every one but the 10-degree release also with the integrated coupling, and
 # flexible-pp-u1.81 with the trapezoidal rule, two runs at a time; the static reference on
 # regenerated grids (build/bench/static_flexible, into out/flexible/static.txt); then the
-# figures in docs/flexible/ and a table of the classifications on stdout. About 15 minutes
+# figures in docs/flexible/ and a table of the classifications on stdout. About 9 minutes
 # on two cores.
 # Needs a build.
 set -uo pipefail
