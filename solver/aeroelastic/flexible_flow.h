@@ -11,9 +11,12 @@
 // predicted skin and held over the step, so the structure's energy change equals the work
 // of the loads it received (IcecIntegrator::step with a held load).
 //
-// Known: with the integrated method a stiff skin's undamped high-frequency vibration gives
-// neighbouring lines' frames angular rates that differ by up to 100% of the rigid rate, and
-// the run diverges at the trailing edge (flexible_flow_test); the original method holds.
+// Known (docs/flexible-airfoil.md, acceptance 7): the integrated method follows the rigid
+// typical section on a stiff skin (flexible_flow_test) but, differencing neighbouring lines'
+// velocities in their own frames' bases, gives the flow 11-38% less of the deformation's
+// effect on the loads than a regenerated grid (static_flexible.h), and fails where
+// neighbouring elements turn apart by a good part of the grid's line spacing; the original
+// method agrees with the regenerated grid to 0-2%.
 //
 // A SolverError from the flow or the skin's Newton iteration gives the time in c/a_inf.
 //
