@@ -218,7 +218,7 @@ function drawPlot(canvas, column) {
 
 function drawAll() {
   if (redraw && series) {
-    for (const canvas of $("plots").querySelectorAll("canvas")) drawPlot(canvas, canvas.dataset.column);
+    for (const canvas of $("plots").querySelectorAll("canvas[data-column]")) drawPlot(canvas, canvas.dataset.column);
     $("plots").dataset.points = String(series.points.length);
     redraw = false;
   }
@@ -246,6 +246,75 @@ function showLinks(c) {
     e.textContent = c.error;
     links.appendChild(e);
   }
+}
+
+// A finished case's output files, each a link; for a flexible run, its skin at the end.
+async function showFiles(id) {
+  const r = await api(`/v1/cases/${id}/files`);
+  if (r.status !== 200 || selected !== id || !r.body || !Array.isArray(r.body.files)) return;
+  const links = $("watch-links");
+  for (const f of r.body.files) {
+    if (f.name === "case.json" || f.name === "series.csv") continue;  // linked already
+    const a = document.createElement("a");
+    a.href = f.href;
+    a.textContent = f.name;
+    a.target = "_blank";
+    links.append(a, " · ");
+  }
+  if (r.body.files.some((f) => f.name === "skin.csv")) {
+    const csv = await (await fetch(`/v1/cases/${id}/files/skin.csv`)).text();
+    if (selected === id) drawSkin(csv);
+  }
+}
+
+// skin.csv's last instant: the skin where the panel's rigid-body motion alone would carry it
+// (grey) and with its elastic displacement ten times enlarged (blue), as the paper draws
+// Fig. 19-21; equal scales in x and y, in chords.
+const skinAmplification = 10;
+function drawSkin(csv) {
+  const lines = csv.trim().split("\n");
+  const head = lines[0].split(",");
+  const col = (name) => head.indexOf(name);
+  const [ct, cx, cy, crx, cry] = ["t", "x", "y", "x_rigid", "y_rigid"].map(col);
+  if ([ct, cx, cy, crx, cry].some((c) => c < 0) || lines.length < 3) return;
+  const rows = lines.slice(1).map((l) => l.split(",").map(Number));
+  const tEnd = Math.max(...rows.map((r) => r[ct]));
+  const last = rows.filter((r) => r[ct] === tEnd);
+  const rigid = last.map((r) => [r[crx], r[cry]]);
+  const shown = last.map((r) => [r[crx] + skinAmplification * (r[cx] - r[crx]),
+                                 r[cry] + skinAmplification * (r[cy] - r[cry])]);
+  const figure = document.createElement("figure");
+  const canvas = document.createElement("canvas");
+  canvas.id = "skin-plot";
+  const caption = document.createElement("figcaption");
+  caption.textContent = `skin at t = ${niceNumber(tEnd)} c/a_inf, elastic displacement x${skinAmplification} ` +
+    "(grey: rigid-body position), chords";
+  figure.append(canvas, caption);
+  $("plots").appendChild(figure);
+  const ratio = window.devicePixelRatio || 1;
+  const width = canvas.clientWidth || 420, height = canvas.clientHeight || 240;
+  canvas.width = width * ratio;
+  canvas.height = height * ratio;
+  const g = canvas.getContext("2d");
+  g.scale(ratio, ratio);
+  const all = rigid.concat(shown);
+  const xs = all.map((p) => p[0]), ys = all.map((p) => p[1]);
+  const x0 = Math.min(...xs), x1 = Math.max(...xs), y0 = Math.min(...ys), y1 = Math.max(...ys);
+  const pad = 12, scale = Math.min((width - 2 * pad) / (x1 - x0 || 1), (height - 2 * pad) / (y1 - y0 || 1));
+  const sx = (v) => pad + (v - x0) * scale + ((width - 2 * pad) - (x1 - x0) * scale) / 2;
+  const sy = (v) => height / 2 - (v - (y0 + y1) / 2) * scale;
+  const outline = (pts, style, dash) => {
+    g.strokeStyle = style;
+    g.setLineDash(dash);
+    g.lineWidth = 1.5;
+    g.beginPath();
+    pts.forEach((p, i) => (i === 0 ? g.moveTo(sx(p[0]), sy(p[1])) : g.lineTo(sx(p[0]), sy(p[1]))));
+    g.closePath();
+    g.stroke();
+  };
+  outline(rigid, "#9aa3ad", [5, 3]);
+  outline(shown, "#1f6feb", []);
+  $("plots").dataset.skin = String(last.length);
 }
 
 function watch(id) {
@@ -279,7 +348,11 @@ function watch(id) {
     $("watch-note").textContent = `${series ? series.points.length : 0} samples; ${d.status}`;
     source.close();
     refreshCases();
-    api(`/v1/cases/${id}`).then((r) => r.status === 200 && showLinks(r.body));
+    api(`/v1/cases/${id}`).then((r) => {
+      if (r.status !== 200) return;
+      showLinks(r.body);
+      showFiles(id);
+    });
   });
 }
 

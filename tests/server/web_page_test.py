@@ -164,6 +164,31 @@ def main():
             failures.append(f"plotted {columns}, expected total_J and energy_error_J")
         if os.path.getsize(SCREENSHOT) < 10000:
             failures.append("the screenshot is suspiciously small")
+
+        # A flexible run (10 steps of flexible-fixed-a0): when it is done the page links every
+        # output file and draws the skin at the end (64 nodes) beside the series.
+        js("document.getElementById('preset').value = 'flexible-fixed-a0'")
+        js("document.getElementById('overrides').value = ''")
+        js("document.getElementById('overrides').focus()")
+        browser.call("Input.insertText", {"text": "time.t_end_s=0.02"}, session)
+        js("document.getElementById('submit-preset').click()")
+        wait_for(f"/^\\d+$/.test(document.getElementById('watch-id').textContent) && "
+                 f"Number(document.getElementById('watch-id').textContent) !== {case_id}",
+                 "the watched flexible case")
+        wait_for("document.getElementById('plots').dataset.skin !== undefined", "the skin plot")
+        skin_nodes = js("document.getElementById('plots').dataset.skin")
+        file_links = js("[...document.querySelectorAll('#watch-links a')].map(a => a.textContent)")
+        js("document.getElementById('skin-plot').scrollIntoView()")
+        shot = browser.call("Page.captureScreenshot", {"format": "png"}, session)
+        flexible_shot = SCREENSHOT.replace(".png", "-flexible.png")
+        with open(flexible_shot, "wb") as f:
+            f.write(base64.b64decode(shot["data"]))
+        print(f"flexible case: skin plot of {skin_nodes} nodes; links {file_links}; screenshot {flexible_shot}")
+        if skin_nodes != "64":
+            failures.append(f"the skin plot has {skin_nodes} nodes, expected 64")
+        for name in ("skin.csv", "skin.vtp", "flow.vts", "summary.json"):
+            if name not in file_links:
+                failures.append(f"no link to {name}")
         for f in failures:
             print("FAIL:", f)
         return 1 if failures else 0
