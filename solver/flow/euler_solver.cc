@@ -339,7 +339,8 @@ void EulerSolver::compute_rhs(const FlowState& s) {
   }
 
   // Frame source: each line's basis turns at omega_j, so d(rho V)/dt in that basis gains
-  // -omega_j x (rho V) (eq. 10 in absolute variables; div V_t is zero in the psi form).
+  // -omega_j x (rho V) (eq. 10 in absolute variables; eq. 10's -rho div V_t is the change of
+  // the cell areas, which step() integrates, and zero for one common rigid motion).
   if (moving_) {
     for (int k = 1; k < nk - 1; ++k) {
       for (int j = 0; j < nj; ++j) {

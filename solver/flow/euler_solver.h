@@ -195,7 +195,8 @@ class EulerSolver {
   // which step() carries the fluid with the wall's change of V_t in its first guess.
   std::vector<double> vtx_last_, vty_last_, carry_weight_;
   // Elastic grid velocity in the frame (set_deformation), and the cell areas J^-1 of the
-  // time levels n+1 (being solved), n and n-1 (the geometric ones unless deforming).
+  // time levels n+1 (being solved), n and n-1 (the geometric ones unless deforming or the
+  // lines' frames differ; the metrics and jac_ stay those of shape_).
   std::vector<double> xdot_, ydot_, vol_, vol_now_, vol_before_;
   bool deforming_ = false;
   bool frames_differ_ = false;  // some line's frame moves differently from line 0's
