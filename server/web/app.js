@@ -179,13 +179,19 @@ function niceNumber(v) {
   return a >= 1e4 || a < 1e-3 ? v.toExponential(2) : String(Number(v.toPrecision(4)));
 }
 
-function drawPlot(canvas, column) {
+// A 2-D context scaled to the device's pixels, and the canvas's size in CSS pixels.
+function prepareCanvas(canvas) {
   const ratio = window.devicePixelRatio || 1;
   const width = canvas.clientWidth || 420, height = canvas.clientHeight || 240;
   canvas.width = width * ratio;
   canvas.height = height * ratio;
   const g = canvas.getContext("2d");
   g.scale(ratio, ratio);
+  return { g, width, height };
+}
+
+function drawPlot(canvas, column) {
+  const { g, width, height } = prepareCanvas(canvas);
   g.clearRect(0, 0, width, height);
   const value = logColumns.has(column) ? (p) => Math.log10(p.y[column]) : (p) => p.y[column];
   const pts = series.points.filter((p) => Number.isFinite(value(p)));
@@ -291,12 +297,7 @@ function drawSkin(csv) {
     "(grey: rigid-body position), chords";
   figure.append(canvas, caption);
   $("plots").appendChild(figure);
-  const ratio = window.devicePixelRatio || 1;
-  const width = canvas.clientWidth || 420, height = canvas.clientHeight || 240;
-  canvas.width = width * ratio;
-  canvas.height = height * ratio;
-  const g = canvas.getContext("2d");
-  g.scale(ratio, ratio);
+  const { g, width, height } = prepareCanvas(canvas);
   const all = rigid.concat(shown);
   const xs = all.map((p) => p[0]), ys = all.map((p) => p[1]);
   const x0 = Math.min(...xs), x1 = Math.max(...xs), y0 = Math.min(...ys), y1 = Math.max(...ys);
