@@ -39,6 +39,7 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/preset_files.inc CONTENT "${AER
 add_library(aeroel_api
   case.cc
   errors.cc
+  json_input.cc
   json_reader.cc
   json_text.cc
   overrides.cc

@@ -40,12 +40,6 @@ std::string valid_kinds_rule() {
 }
 
 // nlohmann's what() starts with "[json.exception.parse_error.101] "; the rest is the message.
-std::string without_exception_id(const char* what) {
-  const std::string message = what;
-  const auto close = message.find("] ");
-  return close == std::string::npos ? message : message.substr(close + 2);
-}
-
 }  // namespace
 
 std::string_view Case::kind() const {
@@ -83,19 +77,6 @@ Result<Case> parse_case(const Json& document) {
     if (kind->get<std::string>() == k.name) return k.parse(document);
   }
   return FieldError{"kind", *kind, valid_kinds_rule()};
-}
-
-Result<Json> parse_json_text(std::string_view text) {
-  try {
-    return Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    return FieldError{"(document)", nullptr,
-                      "not valid JSON (byte " + std::to_string(e.byte) +
-                          "): " + without_exception_id(e.what())};
-  } catch (const Json::exception& e) {
-    // A number too large for a double, say: no byte position is known.
-    return FieldError{"(document)", nullptr, "not valid JSON: " + without_exception_id(e.what())};
-  }
 }
 
 Result<Case> parse_case_text(std::string_view text) {

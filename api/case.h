@@ -17,6 +17,7 @@
 #include "api/flexible_case.h"
 #include "api/flutter_boundary_case.h"
 #include "api/flow_case.h"
+#include "api/json_input.h"
 #include "api/structure_case.h"
 
 namespace aeroel::api {
@@ -46,7 +47,5 @@ Result<Case> parse_case(const Json& document);
 // As parse_case, from text; text that is not JSON gives one error at "(document)" naming
 // the byte where parsing stopped.
 Result<Case> parse_case_text(std::string_view text);
-// Text to JSON, with the same "(document)" error.
-Result<Json> parse_json_text(std::string_view text);
 
 }  // namespace aeroel::api

@@ -23,6 +23,10 @@ struct FieldError {
   std::string rule;  // e.g. "must be > 0", "required", "unknown key"
 };
 
+// `value` as compact JSON text of at most `max_chars` (cut with "..."), bytes that are not
+// UTF-8 replaced: how a message quotes what a client sent, whatever it sent.
+std::string quoted(const Json& value, std::size_t max_chars);
+
 // "path = value: rule", or "path: rule" when there is no value to show.
 std::string to_string(const FieldError& error);
 

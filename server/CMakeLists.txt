@@ -30,9 +30,13 @@ configure_file(web_assets.cc.in ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cc @ONLY)
 
 add_library(aeroel_service
   case_workers.cc
+  connection_gate.cc
   event_hub.cc
   http_api.cc
+  http_server.cc
   metrics.cc
+  problem.cc
+  request_framing.cc
   series_rows.cc
   service_config.cc
   ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cc

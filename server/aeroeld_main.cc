@@ -4,19 +4,20 @@
 #include <pthread.h>
 #include <signal.h>
 
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
-#include <httplib.h>
-
 #include "db/store.h"
 #include "server/case_workers.h"
 #include "server/event_hub.h"
 #include "server/http_api.h"
+#include "server/http_server.h"
 #include "server/metrics.h"
 #include "server/service_config.h"
 
@@ -66,23 +67,21 @@ int main(int argc, char** argv) {
     Metrics metrics;
     CaseWorkers workers(store, hub, metrics, config.workers);
 
-    httplib::Server server;
-    const int threads = config.http_threads;
-    server.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
-    server.set_keep_alive_timeout(5);
-    server.set_read_timeout(30);
-    server.set_write_timeout(30);
+    HttpSettings http;
+    http.gate.limits.max_body_bytes = config.max_body_bytes;
+    http.gate.request_timeout = std::chrono::seconds(config.request_timeout_s);
+    http.gate.max_connections = static_cast<std::size_t>(config.max_connections);
+    http.handler_threads = config.http_threads;
+    HttpServer server(http);
+    server.on_refused = [&metrics](int status) { metrics.count_request("", "(refused)", status); };
     Service service{config, store, hub, metrics, workers};
     install_api(server, service);
 
-    int port = config.port;
-    if (port == 0) {
-      port = server.bind_to_any_port(config.host);
-    } else if (!server.bind_to_port(config.host, port)) {
-      port = -1;
-    }
+    const int port = server.bind(config.host, config.port);
     if (port < 0) {
-      std::cerr << "aeroeld: cannot listen on " << config.host << ":" << config.port << "\n";
+      std::cerr << "aeroeld: cannot listen on " << config.host << ":" << config.port << ": "
+                << std::strerror(errno) << (errno == EADDRINUSE ? " (another daemon?)" : "")
+                << "\n";
       return 1;
     }
     workers.start();
@@ -92,14 +91,14 @@ int main(int argc, char** argv) {
       sigwait(&stop_signals, &signal);
       std::cerr << "aeroeld: " << (signal == SIGTERM ? "SIGTERM" : "SIGINT")
                 << ", stopping\n";
-      // Streams end first, since the server's stop waits for its threads.
+      // Streams end first, then every connection.
       hub.shutdown();
-      server.stop();
+      server.shutdown();
     });
 
     std::cout << "aeroeld listening on http://" << config.host << ":" << port << "/ (database "
               << config.db_path << ", " << config.workers << " workers)" << std::endl;
-    server.listen_after_bind();
+    server.serve();
     // Ended by itself (not by a signal): wake the signal thread so it can be joined.
     if (!hub.stopping()) pthread_kill(signal_thread.native_handle(), SIGTERM);
 

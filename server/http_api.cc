@@ -1,11 +1,13 @@
 #include "server/http_api.h"
 
+#include <cctype>
 #include <charconv>
 #include <chrono>
 #include <cmath>
 #include <ctime>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 #include <type_traits>
 
 #include "api/case.h"
@@ -14,6 +16,8 @@
 #include "api/json_text.h"
 #include "api/overrides.h"
 #include "api/presets.h"
+#include "server/metrics.h"
+#include "server/problem.h"
 #include "server/series_rows.h"
 #include "server/web_assets.h"
 
@@ -27,7 +31,6 @@ namespace {
 
 using api::Json;
 
-constexpr const char* kProblemType = "application/problem+json";
 constexpr const char* kJsonType = "application/json";
 // A stream re-checks its socket at least this often while nothing happens, so a client that
 // went away frees its thread within a second.
@@ -42,39 +45,10 @@ const char* const kStatuses[] = {"queued", "running", "succeeded", "failed", "ca
 // ---------------------------------------------------------------------------------------
 // Responses
 
-std::string reason_phrase(int status) {
-  switch (status) {
-    case 400: return "Bad Request";
-    case 401: return "Unauthorized";
-    case 404: return "Not Found";
-    case 405: return "Method Not Allowed";
-    case 409: return "Conflict";
-    case 413: return "Payload Too Large";
-    case 422: return "Unprocessable Content";
-    case 500: return "Internal Server Error";
-    case 503: return "Service Unavailable";
-    default: return "Error";
-  }
-}
-
-// The problem's `type` is a relative URI naming the kind of problem; docs/service.md lists
-// them.
 void problem(httplib::Response& res, int status, const std::string& type,
              const std::string& detail, const api::Errors& errors = {}) {
-  Json p = Json::object();
-  p["type"] = "/problems/" + type;
-  p["title"] = reason_phrase(status);
-  p["status"] = status;
-  p["detail"] = detail;
-  if (!errors.empty()) {
-    Json list = Json::array();
-    for (const api::FieldError& e : errors) {
-      list.push_back(Json{{"path", e.path}, {"value", e.value}, {"rule", e.rule}});
-    }
-    p["errors"] = std::move(list);
-  }
   res.status = status;
-  res.set_content(p.dump() + "\n", kProblemType);
+  res.set_content(problem_json(status, type, detail, errors), kProblemType);
 }
 
 void reply_json(httplib::Response& res, int status, const Json& body) {
@@ -175,8 +149,8 @@ api::Result<api::Case> submitted_case(const Json& body) {
   return c;
 }
 
-void post_case(Service& s, const httplib::Request& req, httplib::Response& res) {
-  const api::Result<Json> body = api::parse_json_text(req.body);
+void post_case(Service& s, const std::string& text, httplib::Response& res) {
+  const api::Result<Json> body = api::parse_json_text(text);
   if (!body.ok()) {
     problem(res, 400, "not-json", "the body is not JSON", body.errors());
     return;
@@ -507,9 +481,34 @@ void serve_asset(Service& s, httplib::Response& res, const char* name, std::stri
   }
 }
 
+// RFC 7235: the scheme is case-insensitive; the token is compared in constant time.
 bool authorized(const Service& s, const httplib::Request& req) {
   if (s.config.token.empty() || req.path == "/healthz") return true;
-  return req.get_header_value("Authorization") == "Bearer " + s.config.token;
+  const std::string header = req.get_header_value("Authorization");
+  const std::string scheme = "bearer ";
+  if (header.size() < scheme.size()) return false;
+  for (std::size_t i = 0; i < scheme.size(); ++i) {
+    if (std::tolower(static_cast<unsigned char>(header[i])) != scheme[i]) return false;
+  }
+  std::size_t start = scheme.size();
+  while (start < header.size() && header[start] == ' ') ++start;
+  const std::string_view given = std::string_view(header).substr(start);
+  const std::string& token = s.config.token;
+  unsigned difference = given.size() != token.size();
+  for (std::size_t i = 0; i < token.size(); ++i) {
+    difference |= static_cast<unsigned char>(i < given.size() ? given[i] : 0) ^
+                  static_cast<unsigned char>(token[i]);
+  }
+  return difference == 0;
+}
+
+// The methods a route answers, for 405's Allow; empty for a path that is no route.
+std::string allowed_methods(const std::string& path) {
+  const std::string route = route_of(path);
+  if (route == "other") return "";
+  if (route == "/v1/cases") return "GET, HEAD, POST";
+  if (route == "/v1/cases/{id}") return "GET, HEAD, DELETE";
+  return "GET, HEAD";
 }
 
 }  // namespace
@@ -534,6 +533,10 @@ void install_api(httplib::Server& server, Service& s) {
     }
     if (res.status == 413) {
       problem(res, 413, "body-too-large", "the body is larger than this service accepts");
+    } else if (res.status == 404 && !allowed_methods(req.path).empty()) {
+      const std::string allow = allowed_methods(req.path);
+      res.set_header("Allow", allow);
+      problem(res, 405, "method-not-allowed", req.path + " answers " + allow + ", not " + req.method);
     } else if (res.status == 404) {
       problem(res, 404, "not-found", "no resource at " + req.path);
     } else {
@@ -608,8 +611,16 @@ void install_api(httplib::Server& server, Service& s) {
     reply_json(res, 200, p.value());
   });
 
-  server.Post("/v1/cases", [&s](const httplib::Request& req, httplib::Response& res) {
-    post_case(s, req, res);
+  // The body is read here rather than by httplib, which would parse a form-encoded one
+  // (curl -d's default type) and refuse it above 8 KiB; the gate has bounded its size.
+  server.Post("/v1/cases", [&s](const httplib::Request&, httplib::Response& res,
+                                const httplib::ContentReader& read) {
+    std::string body;
+    read([&body](const char* data, std::size_t size) {
+      body.append(data, size);
+      return true;
+    });
+    post_case(s, body, res);
   });
   server.Get("/v1/cases", [&s](const httplib::Request& req, httplib::Response& res) {
     list_cases(s, req, res);

@@ -27,15 +27,42 @@ std::vector<std::string> split_path(const std::string& path) {
   return parts;
 }
 
+// Prometheus text format: a label value escapes backslash, double quote and newline.
+std::string label(const std::string& value) {
+  std::string out;
+  for (char c : value) {
+    if (c == '\\' || c == '"') out += '\\';
+    if (c == '\n') {
+      out += "\\n";
+      continue;
+    }
+    out += c;
+  }
+  return out;
+}
+
 }  // namespace
+
+std::string method_label(const std::string& method) {
+  static const char* const known[] = {"GET",     "HEAD",    "POST",  "PUT",  "DELETE",
+                                      "PATCH",   "OPTIONS", "TRACE", "CONNECT"};
+  for (const char* k : known) {
+    if (method == k) return k;
+  }
+  return "other";
+}
 
 std::string route_of(const std::string& path) {
   const std::vector<std::string> p = split_path(path);
   if (p.size() >= 3 && p[0] == "v1" && p[1] == "cases") {
-    std::string route = "/v1/cases/{id}";
-    if (p.size() >= 4) route += "/" + p[3];
-    if (p.size() >= 5 && p[3] == "files") route += "/{name}";
-    return route;
+    if (p.size() == 3) return "/v1/cases/{id}";
+    static const char* const parts[] = {"results", "series", "events", "files"};
+    for (const char* part : parts) {
+      if (p[3] != part) continue;
+      if (p.size() == 4) return "/v1/cases/{id}/" + p[3];
+      if (p.size() == 5 && p[3] == "files") return "/v1/cases/{id}/files/{name}";
+    }
+    return "other";
   }
   if (p.size() == 3 && p[0] == "v1" && p[1] == "presets") return "/v1/presets/{name}";
   static const char* const known[] = {"/",         "/healthz",     "/readyz",  "/metrics",
@@ -49,7 +76,7 @@ std::string route_of(const std::string& path) {
 
 void Metrics::count_request(const std::string& method, const std::string& route, int status) {
   std::lock_guard lock(mutex_);
-  ++requests_[{method, route, status}];
+  ++requests_[{method_label(method), route, status}];
 }
 
 void Metrics::record_run(const std::string& status, double duration_s) {
@@ -67,7 +94,7 @@ std::string Metrics::render(const StoreGauges& g) {
   std::ostringstream out;
   out << "# HELP aeroel_cases Cases in the store, by status.\n# TYPE aeroel_cases gauge\n";
   for (const auto& [status, n] : g.cases_by_status) {
-    out << "aeroel_cases{status=\"" << status << "\"} " << n << "\n";
+    out << "aeroel_cases{status=\"" << label(status) << "\"} " << n << "\n";
   }
   const auto queued = g.cases_by_status.find("queued");
   out << "# HELP aeroel_queue_depth Cases waiting for a worker.\n"
@@ -103,8 +130,8 @@ std::string Metrics::render(const StoreGauges& g) {
          "# TYPE aeroel_http_requests_total counter\n";
   for (const auto& [key, n] : requests_) {
     const auto& [method, route, status] = key;
-    out << "aeroel_http_requests_total{method=\"" << method << "\",route=\"" << route
-        << "\",code=\"" << status << "\"} " << n << "\n";
+    out << "aeroel_http_requests_total{method=\"" << label(method) << "\",route=\""
+        << label(route) << "\",code=\"" << status << "\"} " << n << "\n";
   }
   return out.str();
 }

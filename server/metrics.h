@@ -33,8 +33,12 @@ class Metrics {
   std::map<std::string, std::map<double, long>> run_buckets_;
 };
 
+// The method as a label: one of the HTTP methods, else "other" (a client must not be able
+// to create series, or write into the text format, by inventing methods).
+std::string method_label(const std::string& method);
+
 // "/v1/cases/17/files/case.json" -> "/v1/cases/{id}/files/{name}": one label per route, not
-// per case, so the series stay few.
+// per case, so the series stay few; any path not routed is "other".
 std::string route_of(const std::string& path);
 
 }  // namespace aeroel::server

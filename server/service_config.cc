@@ -1,6 +1,7 @@
 #include "server/service_config.h"
 
 #include <charconv>
+#include <fstream>
 
 namespace aeroel::server {
 
@@ -35,6 +36,17 @@ std::optional<std::string> parse_listen(ServiceConfig& c, const std::string& tex
   return std::nullopt;
 }
 
+std::optional<std::string> read_token_file(ServiceConfig& c, const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return "cannot read the file";
+  std::string line;
+  std::getline(in, line);
+  while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+  if (line.empty()) return "the file's first line is empty";
+  c.token = line;
+  return std::nullopt;
+}
+
 const std::vector<Option>& options() {
   static const std::vector<Option> list = {
       {"--listen", "AEROELD_LISTEN", "HOST:PORT to listen on (default 127.0.0.1:8080; port 0 picks a free one)",
@@ -47,7 +59,12 @@ const std::vector<Option>& options() {
        }},
       {"--workers", "AEROELD_WORKERS", "worker threads running cases (default 2)",
        [](ServiceConfig& c, const std::string& v) { return parse_int(v, 1, c.workers); }},
-      {"--token", "AEROELD_TOKEN", "bearer token required on every route but /healthz",
+      {"--token-file", "AEROELD_TOKEN_FILE",
+       "file holding the bearer token required on every route but /healthz (its first line); "
+       "AEROELD_TOKEN gives it from the environment. --token TOKEN also works but shows the "
+       "token to every user of the machine (/proc/PID/cmdline)",
+       read_token_file},
+      {"--token", "AEROELD_TOKEN", "the bearer token itself (prefer --token-file or AEROELD_TOKEN)",
        [](ServiceConfig& c, const std::string& v) -> std::optional<std::string> {
          c.token = v;
          return std::nullopt;
@@ -67,6 +84,12 @@ const std::vector<Option>& options() {
        [](ServiceConfig& c, const std::string& v) { return parse_int(v, 1, c.max_subscribers); }},
       {"--http-threads", "AEROELD_HTTP_THREADS", "HTTP threads (default max-subscribers + 16)",
        [](ServiceConfig& c, const std::string& v) { return parse_int(v, 1, c.http_threads); }},
+      {"--max-connections", "AEROELD_MAX_CONNECTIONS",
+       "most open HTTP connections; beyond it a new one is answered 503 (default 512)",
+       [](ServiceConfig& c, const std::string& v) { return parse_int(v, 1, c.max_connections); }},
+      {"--request-timeout-s", "AEROELD_REQUEST_TIMEOUT_S",
+       "seconds for a request's head and body to arrive in full, else 408 (default 10)",
+       [](ServiceConfig& c, const std::string& v) { return parse_int(v, 1, c.request_timeout_s); }},
       {"--heartbeat-s", "AEROELD_HEARTBEAT_S", "seconds between heartbeats of an idle event stream (default 15)",
        [](ServiceConfig& c, const std::string& v) { return parse_int(v, 1, c.heartbeat_s); }},
       {"--web-dir", "AEROELD_WEB_DIR", "serve the web page from this folder (development)",
@@ -115,6 +138,8 @@ std::optional<std::string> parse_service_config(
     if (auto e = option->set(config, value)) return flag + " " + value + ": " + *e;
   }
   if (config.http_threads == 0) config.http_threads = config.max_subscribers + 16;
+  // Debian's cpp-httplib (built with select) answers 500 on a socket numbered 1024 or more.
+  if (config.max_connections > 900) return "--max-connections must be <= 900";
   return std::nullopt;
 }
 

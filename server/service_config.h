@@ -15,7 +15,7 @@ struct ServiceConfig {
   int port = 8080;  // 0: any free port (the daemon prints the one it got)
   std::string db_path = "./var/aeroel.db";
   int workers = 2;
-  std::string token;  // empty: no authentication
+  std::string token;  // empty: no authentication; from --token-file, AEROELD_TOKEN or --token
   // Limits.
   std::size_t max_body_bytes = 1 << 20;
   long max_steps = 1000000;     // time steps of one case
@@ -23,6 +23,8 @@ struct ServiceConfig {
   long max_queue = 100;         // queued cases; above it POST answers 503
   int max_subscribers = 32;     // open event streams
   int http_threads = 0;         // 0: max_subscribers + 16, so streams never starve requests
+  int max_connections = 512;    // open at once; a connection costs a socket, not a thread
+  int request_timeout_s = 10;   // for a request's head and body to arrive in full
   int heartbeat_s = 15;         // comment line on an idle event stream, for proxies' timeouts
   std::string web_dir;          // serve the page from here instead of the embedded copy
 };

@@ -1,0 +1,90 @@
+// The waiting room of the HTTP server: every connection waits here, on one thread that
+// polls them all, until it has sent a whole request (head and body), and comes back here
+// between requests. A handler thread is given only a request that is complete and within
+// the limits, so a client that sends slowly, or sends nothing, holds no thread: it holds a
+// socket until its deadline and is then answered 408 (or closed, if it sent nothing).
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "server/request_framing.h"
+
+namespace aeroel::server {
+
+struct Connection {
+  explicit Connection(int socket, const FramingLimits& limits) : fd(socket), framer(limits) {}
+  int fd;
+  std::string bytes;  // received and not yet served: the current request first
+  RequestFramer framer;
+  int requests_served = 0;
+  bool continued = false;  // "100 Continue" sent for the current request
+  bool draining = false;   // answered and closing: read and discard until the deadline
+  std::chrono::steady_clock::time_point deadline;
+};
+
+struct GateSettings {
+  FramingLimits limits;
+  std::chrono::milliseconds idle_timeout{5000};      // for the first byte of a request
+  std::chrono::milliseconds request_timeout{10000};  // from its first byte to its last
+  std::size_t max_connections = 512;                 // open at once, waiting or served
+};
+
+class ConnectionGate {
+ public:
+  // `ready` receives each complete request's connection, on the gate's thread; it must not
+  // block. `refused` is told the status of every request the gate answered itself.
+  ConnectionGate(GateSettings settings, std::function<void(std::unique_ptr<Connection>)> ready,
+                 std::function<void(int status)> refused);
+  ~ConnectionGate();
+  ConnectionGate(const ConnectionGate&) = delete;
+  ConnectionGate& operator=(const ConnectionGate&) = delete;
+
+  // A new connection (from the accepting thread); over max_connections it is answered 503.
+  void admit(int fd);
+  // A connection whose response is out and which stays open for its next request.
+  void resume(std::unique_ptr<Connection> connection);
+  // A served connection that the server closed itself.
+  void closed();
+  // Closes every waiting connection and ends the thread; admit/resume then close at once.
+  void stop();
+
+  std::size_t open_connections() const;
+
+ private:
+  void run();
+  void take_incoming();
+  void watch(std::unique_ptr<Connection> connection);
+  // Reads what arrived and decides: keep waiting, hand over, answer and drain, or close.
+  void on_readable(int fd);
+  // Frames what `fd` sent; false when the request went to a handler (`fd` is no longer here).
+  bool frame(int fd);
+  void answer_and_drain(Connection& c, int status, const std::string& type,
+                        const std::string& detail);
+  void close_waiting(int fd);
+  void expire(std::chrono::steady_clock::time_point now);
+
+  const GateSettings settings_;
+  const std::function<void(std::unique_ptr<Connection>)> ready_;
+  const std::function<void(int)> refused_;
+  int epoll_fd_ = -1;
+  int wake_fd_ = -1;
+  std::thread thread_;
+
+  mutable std::mutex mutex_;
+  std::vector<std::unique_ptr<Connection>> incoming_;
+  std::size_t open_ = 0;
+  bool stopped_ = false;
+
+  // Owned by the gate's thread.
+  std::map<int, std::unique_ptr<Connection>> waiting_;
+};
+
+}  // namespace aeroel::server
