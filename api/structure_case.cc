@@ -341,6 +341,19 @@ Result<StructureCase> parse_structure_case(const Json& document) {
   check_mass(reading);
   read_initial_velocity(top, reading);
   top.finish();
+  if (reading.errors.empty()) {
+    const double unknowns = 3.0 * static_cast<double>(result.model.nodes.size());
+    const double steps = std::ceil(result.options.t_end / result.options.dt - 1e-9);
+    const double work = unknowns * unknowns * unknowns * steps;
+    if (work > kMaxStructureWork) {
+      reading.errors.push_back(
+          {"time.dt_s", result.options.dt,
+           "gives " + format_number(steps) + " steps of " + format_number(unknowns) +
+               " unknowns: " + format_number(work) + " unknowns^3 x steps (each Newton " +
+               "iteration factors a dense matrix), at most " + format_number(kMaxStructureWork) +
+               " (about 25 minutes); fewer elements or fewer steps"});
+    }
+  }
   if (!reading.errors.empty()) return std::move(reading.errors);
   result.filled = std::move(reading.filled);
   result.nodes_m = result.model.nodes;

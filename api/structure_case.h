@@ -37,9 +37,13 @@ struct StructureCase {
 // Every violated rule, or the case.
 Result<StructureCase> parse_structure_case(const Json& document);
 
-// Limits that keep one job within reason: the time steps of a run and the elements of the
-// model (each Newton iteration factors a dense matrix of 3 x nodes rows).
+// Limits that keep one job within reason: the time steps of a run, the elements of the
+// model, and the two together as the solver's cost. Each Newton iteration factors a dense
+// matrix of n = 3 x nodes unknowns, so a step costs about n^3 times 1.5e-10 s on the
+// reference machine (a 400-element cantilever: 0.27 s a step with its 1203 unknowns);
+// kMaxStructureWork = 1e13 n^3 x steps is about 25 minutes, as the flows' limit is.
 inline constexpr double kMaxSteps = 1e7;
 inline constexpr long kMaxElements = 1000;
+inline constexpr double kMaxStructureWork = 1e13;
 
 }  // namespace aeroel::api

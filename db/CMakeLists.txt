@@ -1,5 +1,6 @@
 # The SQLite store: text and numbers, no solver, no JSON.
 add_library(aeroel_db
+  database_lock.cc
   migrations.cc
   store.cc
 )

@@ -448,15 +448,34 @@ std::vector<std::string> Store::file_names(std::int64_t id) {
   return names;
 }
 
-bool Store::writable() {
+Store::Probe Store::probe() {
+  Probe p;
   try {
     sqlite3* db = connection();
-    exec(db, "BEGIN IMMEDIATE");
-    exec(db, "ROLLBACK");
-    return true;
-  } catch (const StoreError&) {
-    return false;
+    Statement newest(db, "SELECT id, status FROM cases ORDER BY id DESC LIMIT 1");
+    newest.step();
+  } catch (const StoreError& e) {
+    p.read_error = e.what();
   }
+  try {
+    sqlite3* db = connection();
+    WriteTransaction tx(db);
+    // Rewriting user_version with its own value dirties page 1: a commit then has to
+    // append a frame to the WAL, which is what a POST needs the disk for.
+    const int version = user_version(db);
+    exec(db, ("PRAGMA user_version = " + std::to_string(version)).c_str());
+    tx.commit();
+  } catch (const StoreError& e) {
+    p.write_error = e.what();
+  }
+  return p;
+}
+
+std::string Store::quick_check() {
+  Statement s(connection(), "PRAGMA quick_check(10)");
+  std::string result;
+  while (s.step()) result += (result.empty() ? "" : "; ") + s.text(0);
+  return result;
 }
 
 }  // namespace aeroel::db

@@ -120,8 +120,18 @@ class Store {
   std::optional<FileRecord> file(std::int64_t id, const std::string& name);
   std::vector<std::string> file_names(std::int64_t id);
 
-  // Readiness: the database takes a write lock and releases it.
-  bool writable();
+  // Readiness, as a probe that touches the disk: the newest case is read (a damaged table
+  // fails here) and the header page is rewritten and committed (a full disk or a read-only
+  // file fails here). Empty strings when both work; else SQLite's messages.
+  struct Probe {
+    std::string read_error;
+    std::string write_error;
+    bool ok() const { return read_error.empty() && write_error.empty(); }
+  };
+  Probe probe();
+
+  // PRAGMA quick_check: "ok", or the first problems it lists (at most ten).
+  std::string quick_check();
 
  private:
   sqlite3* connection();

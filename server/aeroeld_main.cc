@@ -5,6 +5,7 @@
 #include <signal.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -13,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "db/database_lock.h"
 #include "db/store.h"
 #include "server/case_workers.h"
 #include "server/event_hub.h"
@@ -57,7 +59,25 @@ int main(int argc, char** argv) {
   signal(SIGPIPE, SIG_IGN);
 
   try {
+    const aeroel::db::DatabaseLock lock(config.db_path);
     aeroel::db::Store store(config.db_path);
+    const auto check_start = std::chrono::steady_clock::now();
+    std::string check;
+    try {
+      check = store.quick_check();
+    } catch (const aeroel::db::StoreError& e) {
+      check = e.what();
+    }
+    const auto check_ms = std::chrono::duration_cast<std::chrono::milliseconds>(
+                              std::chrono::steady_clock::now() - check_start)
+                              .count();
+    if (check != "ok") {
+      std::cerr << "aeroeld: database " << config.db_path << " failed its integrity check ("
+                << check << "); restore a backup or move it aside\n";
+      return 1;
+    }
+    std::cerr << "aeroeld: database " << config.db_path << ": integrity check ok (" << check_ms
+              << " ms)\n";
     const int requeued = store.requeue_running();
     if (requeued > 0) {
       std::cerr << "aeroeld: re-queued " << requeued

@@ -48,6 +48,7 @@ class StoreSink : public RunSink {
     if (std::chrono::steady_clock::now() - last_flush_ >= kFlushInterval) flush();
     return keep_going_();
   }
+  bool stop_requested() override { return !keep_going_(); }
   void flush() {
     store_.append_samples(id_, pending_, progress_);
     pending_.clear();

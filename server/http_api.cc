@@ -38,6 +38,9 @@ constexpr auto kStreamPoll = std::chrono::milliseconds(1000);
 constexpr int kStreamBatch = 500;
 constexpr int kDefaultListLimit = 50;
 constexpr int kMaxListLimit = 500;
+constexpr int kSeriesBatch = 5000;
+constexpr int kDefaultSeriesPage = 5000;
+constexpr int kMaxSeriesPage = 20000;
 constexpr const char* kRetryAfterQueueFull_s = "30";
 
 const char* const kStatuses[] = {"queued", "running", "succeeded", "failed", "cancelled"};
@@ -254,8 +257,39 @@ void get_results(Service& s, const httplib::Request& req, httplib::Response& res
   res.set_content(*r->summary_json, kJsonType);
 }
 
-// The stored series after `since`, as CSV text (exactly series.csv when since is absent) or
-// as JSON rows.
+// The stored CSV rows after `since`, header first, written as they are read in batches, so
+// that a series of any length costs one batch of memory.
+void stream_series_csv(Service& s, const db::CaseRecord& r, std::int64_t since,
+                       httplib::Response& res) {
+  struct Cursor {
+    std::int64_t after;
+    bool header_sent = false;
+  };
+  auto cursor = std::make_shared<Cursor>(Cursor{since});
+  const std::string header = r.series_header.value_or("");
+  res.status = 200;
+  res.set_chunked_content_provider(
+      "text/csv; charset=utf-8",
+      [&s, id = r.id, header, cursor](std::size_t, httplib::DataSink& sink) {
+        std::string text;
+        if (!cursor->header_sent) {
+          text = header;
+          cursor->header_sent = true;
+        }
+        const std::vector<db::SampleRow> batch = s.store.samples(id, cursor->after, kSeriesBatch);
+        for (const db::SampleRow& row : batch) {
+          text += row.row;
+          cursor->after = row.step;
+        }
+        if (!text.empty() && !sink.write(text.data(), text.size())) return false;
+        if (static_cast<int>(batch.size()) < kSeriesBatch) sink.done();
+        return true;
+      });
+}
+
+// The stored series after `since`: as CSV text, all of it, streamed (exactly series.csv
+// when since is absent); as JSON, a page of at most `limit` rows with the `since` of the
+// next page.
 void get_series(Service& s, const httplib::Request& req, httplib::Response& res) {
   const auto r = find_case(s, req, res);
   if (!r) return;
@@ -267,6 +301,17 @@ void get_series(Service& s, const httplib::Request& req, httplib::Response& res)
     if (!parsed) errors.push_back({"since", text, "must be an integer step"});
     else since = *parsed;
   }
+  int limit = kDefaultSeriesPage;
+  if (req.has_param("limit")) {
+    const std::string text = req.get_param_value("limit");
+    const auto parsed = parse_id(text);
+    if (!parsed || *parsed < 1 || *parsed > kMaxSeriesPage) {
+      errors.push_back({"limit", text, "must be an integer in [1, " +
+                                           std::to_string(kMaxSeriesPage) + "]"});
+    } else {
+      limit = static_cast<int>(*parsed);
+    }
+  }
   const std::string format = req.has_param("format") ? req.get_param_value("format") : "json";
   if (format != "json" && format != "csv") {
     errors.push_back({"format", format, "must be json or csv"});
@@ -275,28 +320,27 @@ void get_series(Service& s, const httplib::Request& req, httplib::Response& res)
     problem(res, 400, "bad-query", "the query parameters break these rules", errors);
     return;
   }
-  const std::string header = r->series_header.value_or("");
-  const std::vector<std::string> columns = csv_columns(header);
-  std::string csv = header;
-  Json rows = Json::array();
-  for (std::int64_t after = since;;) {
-    const std::vector<db::SampleRow> batch = s.store.samples(r->id, after, 10000);
-    for (const db::SampleRow& row : batch) {
-      if (format == "csv") csv += row.row;
-      else rows.push_back(series_row(columns, row.row));
-      after = row.step;
-    }
-    if (batch.size() < 10000) break;
-  }
   if (format == "csv") {
-    res.status = 200;
-    res.set_content(csv, "text/csv; charset=utf-8");
+    stream_series_csv(s, *r, since, res);
     return;
   }
+  const std::vector<std::string> columns = csv_columns(r->series_header.value_or(""));
+  // One more row than the page, to know whether another page follows.
+  const std::vector<db::SampleRow> rows = s.store.samples(r->id, since, limit + 1);
+  const bool more = static_cast<int>(rows.size()) > limit;
+  const std::size_t count = more ? static_cast<std::size_t>(limit) : rows.size();
   Json columns_json = Json::array();
   for (const std::string& c : columns) columns_json.push_back(c);
-  reply_json(res, 200, Json{{"id", r->id}, {"status", r->status}, {"columns", columns_json},
-                            {"samples", rows}});
+  // The page's text is written row by row rather than built as one document.
+  std::string text = "{\"id\":" + std::to_string(r->id) + ",\"status\":" + Json(r->status).dump() +
+                     ",\"columns\":" + columns_json.dump() + ",\"samples\":[";
+  for (std::size_t i = 0; i < count; ++i) {
+    if (i) text += ',';
+    text += series_row(columns, rows[i].row).dump();
+  }
+  text += "],\"next_since\":" + (more ? std::to_string(rows[count - 1].step) : "null") + "}\n";
+  res.status = 200;
+  res.set_content(std::move(text), kJsonType);
 }
 
 void list_files(Service& s, const httplib::Request& req, httplib::Response& res) {
@@ -316,16 +360,7 @@ void get_file(Service& s, const httplib::Request& req, httplib::Response& res) {
   if (!r) return;
   const std::string name = req.matches[2];
   if (name == "series.csv" && r->series_header) {
-    std::string csv = *r->series_header;
-    for (std::int64_t after = -1;;) {
-      const auto batch = s.store.samples(r->id, after, 10000);
-      for (const db::SampleRow& row : batch) {
-        csv += row.row;
-        after = row.step;
-      }
-      if (batch.size() < 10000) break;
-    }
-    res.set_content(csv, "text/csv; charset=utf-8");
+    stream_series_csv(s, *r, -1, res);
     return;
   }
   const std::optional<db::FileRecord> f = s.store.file(r->id, name);
@@ -573,14 +608,17 @@ void install_api(httplib::Server& server, Service& s) {
     reply_json(res, 200, Json{{"status", "ok"}});
   });
   server.Get("/readyz", [&s](const httplib::Request&, httplib::Response& res) {
-    const bool writable = s.store.writable();
+    const db::Store::Probe probe = s.store.probe();
     const int alive = s.workers.alive();
-    const bool ready = writable && alive == s.workers.count();
-    reply_json(res, ready ? 200 : 503,
-               Json{{"status", ready ? "ready" : "not ready"},
-                    {"database_writable", writable},
-                    {"workers_alive", alive},
-                    {"workers", s.workers.count()}});
+    const bool ready = probe.ok() && alive == s.workers.count();
+    Json body{{"status", ready ? "ready" : "not ready"},
+              {"database_readable", probe.read_error.empty()},
+              {"database_writable", probe.write_error.empty()},
+              {"workers_alive", alive},
+              {"workers", s.workers.count()}};
+    if (!probe.read_error.empty()) body["database_read_error"] = probe.read_error;
+    if (!probe.write_error.empty()) body["database_write_error"] = probe.write_error;
+    reply_json(res, ready ? 200 : 503, body);
   });
   server.Get("/metrics", [&s](const httplib::Request&, httplib::Response& res) {
     StoreGauges g{s.store.count_by_status(), s.workers.busy(), s.workers.count()};

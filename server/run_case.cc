@@ -39,7 +39,10 @@ class DirectorySink : public RunSink {
   int threads() const override { return context_.jobs; }
   bool progress(const Progress& p) override {
     progress_.report(p);
-    return !(context_.stop_requested && context_.stop_requested());
+    return !stop_requested();
+  }
+  bool stop_requested() override {
+    return context_.stop_requested && context_.stop_requested();
   }
 
   void end(const api::Json& summary) {

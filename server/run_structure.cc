@@ -15,9 +15,11 @@ RunOutcome run_kind(const api::StructureCase& c, RunSink& sink) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
   RunOutcome outcome;
+  structure::SimulationOptions options = c.options;
+  options.newton.stop_requested = [&sink] { return sink.stop_requested(); };
   try {
     structure::simulate(
-        c.model, c.initial, c.options,
+        c.model, c.initial, options,
         [&](const structure::BeamSample& sample) {
           const std::string row = results.add(sample);
           sink.sample(sample.state.step, sample.state.t, row);

@@ -32,6 +32,9 @@ class RunSink {
   virtual void sample(long step, double t, const std::string& csv_row) = 0;
   // After every step; false asks the run to stop (the outcome is then Cancelled).
   virtual bool progress(const Progress& p) = 0;
+  // Polled inside a long step (a large structure's Newton iterations): true stops the run
+  // there, as progress() returning false does after a step.
+  virtual bool stop_requested() { return false; }
   // A kind-specific output file (surface.csv, flow.vts, ...), whole.
   virtual void file(const std::string& name, const std::string& content_type,
                     const std::string& content) = 0;

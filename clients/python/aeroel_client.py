@@ -121,10 +121,21 @@ class Client:
         return self.request("GET", f"/v1/cases/{case_id}/results")
 
     def series(self, case_id, since=None, csv=False):
+        """Every stored row after `since`: CSV text, or {"columns", "samples"} gathered from
+        the service's pages (at most 5000 rows each)."""
         query = {"format": "csv" if csv else "json"}
         if since is not None:
             query["since"] = since
-        return self.request("GET", f"/v1/cases/{case_id}/series?{urllib.parse.urlencode(query)}", raw=csv)
+        if csv:
+            return self.request("GET", f"/v1/cases/{case_id}/series?{urllib.parse.urlencode(query)}", raw=True)
+        page = self.request("GET", f"/v1/cases/{case_id}/series?{urllib.parse.urlencode(query)}")
+        samples = page["samples"]
+        while page.get("next_since") is not None:
+            query["since"] = page["next_since"]
+            page = self.request("GET", f"/v1/cases/{case_id}/series?{urllib.parse.urlencode(query)}")
+            samples.extend(page["samples"])
+        page["samples"] = samples
+        return page
 
     def file(self, case_id, name):
         return self.request("GET", f"/v1/cases/{case_id}/files/{urllib.parse.quote(name)}", raw=True)

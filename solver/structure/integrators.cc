@@ -101,6 +101,23 @@ StepReport IcecIntegrator::step(BeamState& state, double dt, const Eigen::Vector
 
 namespace {
 
+// A state that overflowed (an initial velocity of 1e200 m/s has an infinite kinetic energy)
+// is a failure, not a sample: nothing after it means anything.
+void require_finite(const BeamState& state, const Energy& e) {
+  const char* what = !state.p.allFinite()   ? "a position"
+                     : !state.v.allFinite() ? "a velocity"
+                     : !state.a.allFinite() ? "an acceleration"
+                     : !std::isfinite(e.kinetic) ? "the kinetic energy"
+                     : !std::isfinite(e.strain)  ? "the strain energy"
+                     : !std::isfinite(e.gravity) ? "the gravity potential"
+                                                 : nullptr;
+  if (what) {
+    throw SolverError(state.step, state.t,
+                      std::string("the state is not finite: ") + what +
+                          " overflowed or is NaN (are the inputs of a physical size?)");
+  }
+}
+
 template <class Integrator>
 BeamState run(const Integrator& integrator, const BeamModel& model, const BeamState& initial,
               const SimulationOptions& options,
@@ -110,11 +127,14 @@ BeamState run(const Integrator& integrator, const BeamModel& model, const BeamSt
   integrator.initialize(state);
   const long steps = std::lround(options.t_end / options.dt);
   const long every = std::max(1, options.output_every);
+  require_finite(state, energy(model, state));
   if (on_sample) on_sample(BeamSample{state, energy(model, state), StepReport{}});
   for (long n = 0; n < steps; ++n) {
     const StepReport report = integrator.step(state, options.dt);
+    const Energy e = energy(model, state);
+    require_finite(state, e);
     if (on_sample && (state.step % every == 0 || n + 1 == steps)) {
-      on_sample(BeamSample{state, energy(model, state), report});
+      on_sample(BeamSample{state, e, report});
     }
     if (progress && !progress(Progress{state.step, steps, state.t})) throw Cancelled(state.step);
   }

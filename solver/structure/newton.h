@@ -10,6 +10,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <string>
 
 #include <Eigen/Core>
 #include <Eigen/LU>
@@ -21,6 +23,9 @@ namespace aeroel::structure {
 struct NewtonOptions {
   double tolerance = 1e-10;  // relative residual
   int max_iterations = 30;
+  // Polled before every iteration: true stops the solve with Cancelled (a step of a large
+  // model takes seconds, too long to wait for the step's end).
+  std::function<bool()> stop_requested;
 };
 
 struct StepReport {
@@ -41,6 +46,7 @@ StepReport newton_solve(Eigen::VectorXd& x, const Eigen::VectorXd& free, double 
   Eigen::PartialPivLU<Eigen::MatrixXd> lu(n);
   StepReport report;
   for (int it = 0;; ++it) {
+    if (newton.stop_requested && newton.stop_requested()) throw Cancelled(step - 1);
     double scale = 0.0;
     evaluate(x, r, J, scale);
     r = r.cwiseProduct(free);
@@ -68,6 +74,9 @@ StepReport newton_solve(Eigen::VectorXd& x, const Eigen::VectorXd& free, double 
     const Eigen::VectorXd dx = lu.solve(r);
     x -= dx;
     report.iterations = it + 1;
+    if (!x.allFinite()) {
+      throw SolverError(step, t, std::string("the ") + what + " update is not finite");
+    }
     if (dx.lpNorm<Eigen::Infinity>() <= 1e-13 * (1.0 + x.lpNorm<Eigen::Infinity>() + extent)) {
       return report;
     }

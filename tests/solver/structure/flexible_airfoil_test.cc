@@ -531,7 +531,7 @@ TEST(FlexibleAirfoil, FlowOffEnergyIsConservedByIcec) {
   const int steps_per_period = 100, steps = 3 * steps_per_period;
   const double dt = period / steps_per_period;
   BeamState st = rigid_body_state(fa, -1.15 * kPi / 180.0, Vec2::Zero());
-  const IcecIntegrator icec(fa.model, NewtonOptions{1e-12, 30});
+  const IcecIntegrator icec(fa.model, NewtonOptions{1e-12, 30, {}});
   icec.initialize(st);
   const double e0 = energy(fa.model, st).total();
   double drift = 0.0, a_min = 1.0, a_max = -1.0, skin_strain_max = 0.0;

@@ -136,7 +136,7 @@ TEST(Integrators, NewtonFailureNamesStepAndTime) {
   SimulationOptions options;
   options.dt = 0.1;
   options.t_end = 1.0;
-  options.newton = NewtonOptions{1e-12, 1};
+  options.newton = NewtonOptions{1e-12, 1, {}};
   try {
     simulate(model, rest_state(model), options, {});
     FAIL() << "expected a SolverError";
