@@ -2,7 +2,11 @@
 
 #include <sqlite3.h>
 
+#include <sys/statvfs.h>
+
 #include <chrono>
+#include <map>
+#include <mutex>
 #include <unordered_map>
 
 #include "db/migrations.h"
@@ -19,8 +23,38 @@ std::atomic<std::uint64_t> next_serial{1};
 // destroyed store is never looked up again (its connection was closed by the store).
 thread_local std::unordered_map<std::uint64_t, sqlite3*> thread_connections;
 
+// The last write that failed for want of disk (full, quota, file size limit, read-only,
+// I/O error), per database file, until a write there succeeds: the readiness probe's own
+// small write can succeed where the store's real writes fail (a WAL that restarts from its
+// beginning does not grow the file), so it reports this too.
+std::mutex write_failures_mutex;
+std::map<std::string, std::string> write_failures;
+
+std::string file_of(sqlite3* db) {
+  const char* name = db ? sqlite3_db_filename(db, "main") : nullptr;
+  return name ? name : "";
+}
+
+void note_write_failure(sqlite3* db, const std::string& message) {
+  if (!db) return;
+  const int code = sqlite3_extended_errcode(db) & 0xff;
+  if (code != SQLITE_FULL && code != SQLITE_IOERR && code != SQLITE_READONLY &&
+      code != SQLITE_CANTOPEN) {
+    return;
+  }
+  std::lock_guard lock(write_failures_mutex);
+  write_failures[file_of(db)] = message;
+}
+
+void note_write_success(sqlite3* db) {
+  std::lock_guard lock(write_failures_mutex);
+  write_failures.erase(file_of(db));
+}
+
 [[noreturn]] void fail(sqlite3* db, const std::string& what) {
-  throw StoreError(what + ": " + (db ? sqlite3_errmsg(db) : "out of memory"));
+  const std::string message = what + ": " + (db ? sqlite3_errmsg(db) : "out of memory");
+  note_write_failure(db, message);
+  throw StoreError(message);
 }
 
 void exec(sqlite3* db, const char* sql) {
@@ -28,6 +62,7 @@ void exec(sqlite3* db, const char* sql) {
   if (sqlite3_exec(db, sql, nullptr, nullptr, &message) != SQLITE_OK) {
     const std::string text = message ? message : sqlite3_errmsg(db);
     sqlite3_free(message);
+    note_write_failure(db, "sqlite: " + text);
     throw StoreError(std::string("sqlite: ") + text + " in: " + sql);
   }
 }
@@ -75,7 +110,11 @@ class Statement {
   bool step() {
     const int rc = sqlite3_step(stmt_);
     if (rc == SQLITE_ROW) return true;
-    if (rc == SQLITE_DONE) return false;
+    if (rc == SQLITE_DONE) {
+      // A write outside a transaction committed when it was done.
+      if (!sqlite3_stmt_readonly(stmt_) && sqlite3_get_autocommit(db_)) note_write_success(db_);
+      return false;
+    }
     fail(db_, "step");
   }
   void run() {
@@ -125,6 +164,7 @@ class WriteTransaction {
   void commit() {
     exec(db_, "COMMIT");
     done_ = true;
+    note_write_success(db_);
   }
 
  private:
@@ -448,7 +488,7 @@ std::vector<std::string> Store::file_names(std::int64_t id) {
   return names;
 }
 
-Store::Probe Store::probe() {
+Store::Probe Store::probe(std::uint64_t min_free_bytes) {
   Probe p;
   try {
     sqlite3* db = connection();
@@ -457,16 +497,38 @@ Store::Probe Store::probe() {
   } catch (const StoreError& e) {
     p.read_error = e.what();
   }
+  const std::filesystem::path directory =
+      path_.has_parent_path() ? path_.parent_path() : std::filesystem::path(".");
+  struct statvfs disk {};
+  if (statvfs(directory.c_str(), &disk) == 0) {
+    const std::uint64_t free = static_cast<std::uint64_t>(disk.f_bavail) * disk.f_frsize;
+    if (free < min_free_bytes) {
+      p.write_error = "the disk holding the database has " + std::to_string(free) +
+                      " bytes free; this service needs " + std::to_string(min_free_bytes);
+      return p;
+    }
+  }
   try {
     sqlite3* db = connection();
-    WriteTransaction tx(db);
-    // Rewriting user_version with its own value dirties page 1: a commit then has to
-    // append a frame to the WAL, which is what a POST needs the disk for.
-    const int version = user_version(db);
-    exec(db, ("PRAGMA user_version = " + std::to_string(version)).c_str());
-    tx.commit();
+    // Rewriting user_version with its own value dirties page 1, so the commit writes to the
+    // disk (a read-only file or an I/O error shows). Not a WriteTransaction: this small
+    // write must not clear a real write's failure.
+    exec(db, "BEGIN IMMEDIATE");
+    try {
+      exec(db, ("PRAGMA user_version = " + std::to_string(user_version(db))).c_str());
+      exec(db, "COMMIT");
+    } catch (...) {
+      sqlite3_exec(db, "ROLLBACK", nullptr, nullptr, nullptr);
+      throw;
+    }
   } catch (const StoreError& e) {
     p.write_error = e.what();
+    return p;
+  }
+  std::lock_guard lock(write_failures_mutex);
+  const auto failed = write_failures.find(file_of(connection()));
+  if (failed != write_failures.end()) {
+    p.write_error = "the last write failed and none has succeeded since: " + failed->second;
   }
   return p;
 }

@@ -121,14 +121,16 @@ class Store {
   std::vector<std::string> file_names(std::int64_t id);
 
   // Readiness, as a probe that touches the disk: the newest case is read (a damaged table
-  // fails here) and the header page is rewritten and committed (a full disk or a read-only
-  // file fails here). Empty strings when both work; else SQLite's messages.
+  // fails here), the disk has `min_free_bytes` free, the header page is rewritten and
+  // committed (a read-only file or an I/O error fails here), and the store's last write
+  // that failed for want of disk has been followed by one that succeeded. Empty strings
+  // when all hold; else what failed.
   struct Probe {
     std::string read_error;
     std::string write_error;
     bool ok() const { return read_error.empty() && write_error.empty(); }
   };
-  Probe probe();
+  Probe probe(std::uint64_t min_free_bytes);
 
   // PRAGMA quick_check: "ok", or the first problems it lists (at most ten).
   std::string quick_check();

@@ -608,7 +608,8 @@ void install_api(httplib::Server& server, Service& s) {
     reply_json(res, 200, Json{{"status", "ok"}});
   });
   server.Get("/readyz", [&s](const httplib::Request&, httplib::Response& res) {
-    const db::Store::Probe probe = s.store.probe();
+    const db::Store::Probe probe =
+        s.store.probe(static_cast<std::uint64_t>(s.config.min_free_mb) << 20);
     const int alive = s.workers.alive();
     const bool ready = probe.ok() && alive == s.workers.count();
     Json body{{"status", ready ? "ready" : "not ready"},

@@ -24,7 +24,8 @@ struct ServiceConfig {
   int max_subscribers = 32;     // open event streams
   int http_threads = 0;         // 0: max_subscribers + 16, so streams never starve requests
   int max_connections = 512;    // open at once; a connection costs a socket, not a thread
-  int request_timeout_s = 10;   // for a request's head and body to arrive in full
+  int request_timeout_s = 10;
+  long min_free_mb = 64;        // free disk below which /readyz says not ready   // for a request's head and body to arrive in full
   int heartbeat_s = 15;         // comment line on an idle event stream, for proxies' timeouts
   std::string web_dir;          // serve the page from here instead of the embedded copy
 };

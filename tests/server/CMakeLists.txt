@@ -44,3 +44,14 @@ if(Python3_Interpreter_FOUND)
                    $<TARGET_FILE:aeroeld> ${CMAKE_BINARY_DIR}/artifacts/web-page.png)
   set_tests_properties(WebPage PROPERTIES LABELS service TIMEOUT 300)
 endif()
+
+# Issue 17's attacks, each as a check (slow clients, bodies, readiness, two daemons, ...).
+# Its own executable, run alone: the /healthz bound is about the daemon, not the tests.
+add_executable(service_hardening_test service_hardening_test.cc)
+target_link_libraries(service_hardening_test PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json
+                                                     GTest::gtest GTest::gtest_main)
+target_include_directories(service_hardening_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(service_hardening_test PRIVATE AEROELD_BINARY="$<TARGET_FILE:aeroeld>")
+add_dependencies(service_hardening_test aeroeld)
+gtest_discover_tests(service_hardening_test
+                     PROPERTIES LABELS service RUN_SERIAL TRUE DISCOVERY_TIMEOUT 60)

@@ -33,7 +33,10 @@ inline fs::path make_temp_dir(const std::string& prefix) {
 class Daemon {
  public:
   // `args` are extra flags; the listen address and the database are set here.
-  Daemon(const fs::path& db, std::vector<std::string> args = {}) : db_(db), args_(std::move(args)) {
+  // `before_exec` runs in the child (resource limits, signal dispositions).
+  Daemon(const fs::path& db, std::vector<std::string> args = {},
+         std::function<void()> before_exec = {})
+      : db_(db), args_(std::move(args)), before_exec_(std::move(before_exec)) {
     start();
   }
   ~Daemon() {
@@ -54,6 +57,7 @@ class Daemon {
       dup2(out[1], STDOUT_FILENO);
       close(out[0]);
       close(out[1]);
+      if (before_exec_) before_exec_();
       std::vector<char*> c_argv;
       for (std::string& a : argv) c_argv.push_back(a.data());
       c_argv.push_back(nullptr);
@@ -92,6 +96,7 @@ class Daemon {
   }
 
   int port() const { return port_; }
+  pid_t pid() const { return pid_; }
   std::string url() const { return "http://127.0.0.1:" + std::to_string(port_); }
 
   httplib::Client client(const std::string& token = "") const {
@@ -105,6 +110,7 @@ class Daemon {
  private:
   fs::path db_;
   std::vector<std::string> args_;
+  std::function<void()> before_exec_;
   pid_t pid_ = -1;
   int port_ = 0;
 };

@@ -1,0 +1,605 @@
+// Issue 17: what an independent attack on aeroeld broke, each as a check against a real
+// daemon. Every test asserts the status and the message, and that /healthz still answers
+// within 100 ms afterwards (the bound of service_stream_test: a request that does no work
+// takes about a millisecond here; 100 ms is what a user or a load balancer would call
+// unresponsive). Its own executable, run alone (RUN_SERIAL), so that the timings measure
+// the daemon rather than the tests beside it.
+#include <netinet/in.h>
+#include <netinet/tcp.h>
+#include <poll.h>
+#include <sys/resource.h>
+#include <sys/socket.h>
+
+#include <algorithm>
+#include <atomic>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "tests/server/daemon.h"
+
+namespace aeroel::testing {
+namespace {
+
+using std::chrono::milliseconds;
+using std::chrono::steady_clock;
+
+double ms_since(steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(steady_clock::now() - start).count();
+}
+
+int connect_to(int port) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(static_cast<std::uint16_t>(port));
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  if (::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) {
+    ::close(fd);
+    return -1;
+  }
+  return fd;
+}
+
+void send_all(int fd, const std::string& bytes) {
+  std::size_t sent = 0;
+  while (sent < bytes.size()) {
+    const ssize_t n = ::send(fd, bytes.data() + sent, bytes.size() - sent, MSG_NOSIGNAL);
+    if (n <= 0) return;
+    sent += static_cast<std::size_t>(n);
+  }
+}
+
+// What the server sends until it closes the connection or `timeout` passes.
+std::string read_until_closed(int fd, milliseconds timeout = milliseconds(5000)) {
+  std::string text;
+  const auto deadline = steady_clock::now() + timeout;
+  for (;;) {
+    const auto left = std::chrono::duration_cast<milliseconds>(deadline - steady_clock::now());
+    if (left.count() <= 0) break;
+    pollfd p{fd, POLLIN, 0};
+    if (::poll(&p, 1, static_cast<int>(left.count())) <= 0) break;
+    char buffer[65536];
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);  // a socket or a pipe
+    if (n <= 0) break;
+    text.append(buffer, static_cast<std::size_t>(n));
+  }
+  return text;
+}
+
+struct RawReply {
+  int status = 0;
+  std::string head;
+  Json body;
+  double ms = 0;
+};
+
+// One request as raw bytes on a fresh connection (for what an HTTP client library would
+// not send), read until the server closes it or the response is complete.
+RawReply raw_request(int port, const std::string& bytes, milliseconds timeout = milliseconds(5000)) {
+  const auto start = steady_clock::now();
+  const int fd = connect_to(port);
+  RawReply r;
+  if (fd < 0) return r;
+  send_all(fd, bytes);
+  ::shutdown(fd, SHUT_WR);
+  const std::string text = read_until_closed(fd, timeout);
+  ::close(fd);
+  r.ms = ms_since(start);
+  const auto end = text.find("\r\n\r\n");
+  if (text.rfind("HTTP/1.1 ", 0) != 0 || end == std::string::npos) return r;
+  r.status = std::stoi(text.substr(9, 3));
+  r.head = text.substr(0, end);
+  r.body = Json::parse(text.substr(end + 4), nullptr, false);
+  return r;
+}
+
+std::string post_bytes(const std::string& body, const std::string& extra_headers = "") {
+  return "POST /v1/cases HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n" +
+         extra_headers + "Content-Length: " + std::to_string(body.size()) + "\r\n\r\n" + body;
+}
+
+std::string rule_of(const Json& problem) {
+  if (!problem.contains("errors") || problem["errors"].empty()) return "";
+  return problem["errors"][0].value("rule", "");
+}
+
+// The slowest of five /healthz requests on fresh connections, in ms.
+double healthz_worst_ms(const Daemon& d) {
+  double worst = 0;
+  for (int i = 0; i < 5; ++i) {
+    auto c = d.client();
+    const auto start = steady_clock::now();
+    const auto r = c.Get("/healthz");
+    const double ms = ms_since(start);
+    if (!r || r->status != 200) return 1e9;
+    worst = std::max(worst, ms);
+  }
+  return worst;
+}
+
+// A process's exit code and what it printed on stdout and stderr (for a daemon that must refuse to
+// start), or -1 if it did not exit within `timeout`.
+std::pair<int, std::string> run_to_exit(std::vector<std::string> argv,
+                                        std::chrono::seconds timeout = std::chrono::seconds(20)) {
+  int err[2];
+  if (pipe(err) != 0) throw std::runtime_error("pipe failed");
+  const pid_t pid = fork();
+  if (pid == 0) {
+    dup2(err[1], STDERR_FILENO);
+    dup2(err[1], STDOUT_FILENO);
+    close(err[0]);
+    close(err[1]);
+    std::vector<char*> c_argv;
+    for (std::string& a : argv) c_argv.push_back(a.data());
+    c_argv.push_back(nullptr);
+    execv(c_argv[0], c_argv.data());
+    _exit(127);
+  }
+  close(err[1]);
+  const std::string text = read_until_closed(err[0], timeout);
+  close(err[0]);
+  int status = 0;
+  const auto deadline = steady_clock::now() + timeout;
+  while (waitpid(pid, &status, WNOHANG) != pid) {
+    if (steady_clock::now() > deadline) {
+      ::kill(pid, SIGKILL);
+      waitpid(pid, nullptr, 0);
+      return {-1, text};
+    }
+    std::this_thread::sleep_for(milliseconds(20));
+  }
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text};
+}
+
+bool finished(const Json& status) {
+  return status == "succeeded" || status == "failed" || status == "cancelled";
+}
+
+class HardeningTest : public ::testing::Test {
+ protected:
+  void SetUp() override { dir_ = make_temp_dir("aeroeld-hardening"); }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path db() const { return dir_ / "var" / "aeroel.db"; }
+  fs::path dir_;
+};
+
+std::string nested(int depth, const std::string& leaf = "1") {
+  return std::string(static_cast<std::size_t>(depth), '[') + leaf +
+         std::string(static_cast<std::size_t>(depth), ']');
+}
+
+// Item 1: a value nested 60,000 deep wherever an error would echo it, and values far longer
+// than a message should quote.
+TEST_F(HardeningTest, DeepOrHugeValuesAreRefusedWithoutBeingEchoed) {
+  Daemon d(db());
+  const std::string deep = nested(60000);
+  const std::vector<std::string> bodies = {
+      R"({"kind": "structure", "unknown": )" + deep + "}",
+      R"({"preset": "free-chain", "overrides": {"time.dt_s": )" + deep + "}}",
+      R"({"kind": )" + deep + "}",
+      R"({"preset": )" + deep + "}",
+      "{\"a\":" + nested(65) + "}",
+  };
+  for (const std::string& body : bodies) {
+    const RawReply r = raw_request(d.port(), post_bytes(body));
+    EXPECT_EQ(r.status, 400) << body.substr(0, 60);
+    EXPECT_EQ(r.body.value("type", ""), "/problems/not-json");
+    EXPECT_NE(rule_of(r.body).find("nested deeper than 64 levels"), std::string::npos)
+        << rule_of(r.body);
+    EXPECT_LT(r.body.dump().size(), 2000u);
+  }
+  // 64 levels are JSON this service takes (the rule is about the value, not the depth).
+  const RawReply at_limit = raw_request(d.port(), post_bytes("{\"a\":" + nested(63) + "}"));
+  EXPECT_EQ(at_limit.status, 422);
+  EXPECT_EQ(rule_of(at_limit.body), "required");  // the case's kind
+
+  // A 600 KB unknown key's value and a 600 KB override path are quoted cut short.
+  const std::string long_text(600000, 'x');
+  for (const std::string& body :
+       {R"({"kind": "structure", "unknown": ")" + long_text + "\"}",
+        R"({"preset": "free-chain", "overrides": {")" + long_text + "\": 1}}"}) {
+    const RawReply r = raw_request(d.port(), post_bytes(body));
+    EXPECT_EQ(r.status, 422);
+    EXPECT_LT(r.body.dump().size(), 4000u);
+    ASSERT_FALSE(r.body["errors"].empty());
+  }
+  EXPECT_LT(healthz_worst_ms(d), 100.0);
+}
+
+// Item 2: no body is read whole above the limit, whatever its framing says.
+TEST_F(HardeningTest, BodiesAreBoundedHoweverTheyAreFramed) {
+  Daemon d(db());
+  // 3 MB chunked: refused once the count passes 1 MiB, not after reading it all.
+  {
+    const int fd = connect_to(d.port());
+    send_all(fd, "POST /v1/cases HTTP/1.1\r\nHost: x\r\nTransfer-Encoding: chunked\r\n\r\n");
+    const std::string chunk = "10000\r\n" + std::string(0x10000, ' ') + "\r\n";
+    for (int i = 0; i < 17; ++i) send_all(fd, chunk);  // 1.06 MiB; the connection stays open
+    const std::string text = read_until_closed(fd, milliseconds(3000));
+    ::close(fd);
+    EXPECT_EQ(text.substr(0, 12), "HTTP/1.1 413");
+    EXPECT_NE(text.find("/problems/body-too-large"), std::string::npos);
+  }
+  // A Content-Length that is negative, beyond 2^64 or over the limit: answered at once.
+  for (const std::string length : {"-1", "73786976294838206464", "1048577"}) {
+    const RawReply r = raw_request(
+        d.port(), "POST /v1/cases HTTP/1.1\r\nHost: x\r\nContent-Length: " + length + "\r\n\r\n{}");
+    EXPECT_EQ(r.status, length == std::string("-1") ? 400 : 413) << length;
+    EXPECT_LT(r.ms, 1000.0) << length;
+    EXPECT_NE(r.body.value("detail", "").find("Content-Length"), std::string::npos);
+  }
+  // Both framings at once is request smuggling.
+  const RawReply both = raw_request(
+      d.port(),
+      "POST /v1/cases HTTP/1.1\r\nHost: x\r\nContent-Length: 3\r\nTransfer-Encoding: chunked\r\n\r\n0\r\n\r\n");
+  EXPECT_EQ(both.status, 400);
+  EXPECT_EQ(both.body.value("type", ""), "/problems/ambiguous-length");
+  // curl -d sends application/x-www-form-urlencoded: a 20 KB case is read as the JSON it is.
+  Json big = {{"preset", "free-chain"}, {"overrides", {{"name", std::string(20000, 'n')}}}};
+  const RawReply form = raw_request(
+      d.port(), post_bytes(big.dump(), "Content-Type: application/x-www-form-urlencoded\r\n"));
+  EXPECT_NE(form.status, 413);
+  EXPECT_TRUE(form.status == 202 || form.status == 422) << form.status;
+  EXPECT_LT(healthz_worst_ms(d), 100.0);
+}
+
+long peak_rss_kb(pid_t pid) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6));
+  }
+  return -1;
+}
+
+// Item 2: a long series is streamed as CSV and paged as JSON; the daemon's peak memory
+// hardly moves while it sends 40 MB of it.
+TEST_F(HardeningTest, SeriesIsStreamedAndPaged) {
+  Daemon d(db());
+  auto c = d.client();
+  // 200,000 rows of a 2-element chain (about 40 MB of CSV).
+  const Json body = {{"preset", "free-chain"},
+                     {"overrides",
+                      {{"members[0].elements", 2}, {"time.dt_s", 1e-4}, {"time.t_end_s", 20.0}}}};
+  const Reply posted = post(c, "/v1/cases", body.dump());
+  ASSERT_EQ(posted.status, 202) << posted.text;
+  const long id = posted.body["id"];
+  const std::string path = "/v1/cases/" + std::to_string(id);
+  ASSERT_TRUE(wait_until([&] { return get(c, path).body["status"] == "succeeded"; },
+                         std::chrono::seconds(300)));
+  const long before_kb = peak_rss_kb(d.pid());
+  const auto csv = c.Get(path + "/series?format=csv");
+  ASSERT_TRUE(csv && csv->status == 200);
+  const long after_kb = peak_rss_kb(d.pid());
+  const std::size_t csv_rows = static_cast<std::size_t>(
+      std::count(csv->body.begin(), csv->body.end(), '\n')) - 1;
+  std::cout << "series.csv of " << csv_rows << " rows, " << csv->body.size()
+            << " bytes: daemon peak RSS " << before_kb << " -> " << after_kb << " kB\n";
+  EXPECT_EQ(csv_rows, 200001u);
+  EXPECT_GT(csv->body.size(), 20u << 20);
+  // Building the text whole would add at least its size; a batch is about 1 MB.
+  EXPECT_LT(after_kb - before_kb, 16 * 1024) << "peak " << before_kb << " -> " << after_kb << " kB";
+
+  const Reply first = get(c, path + "/series?limit=1000");
+  ASSERT_EQ(first.status, 200);
+  EXPECT_EQ(first.body["samples"].size(), 1000u);
+  EXPECT_EQ(first.body["next_since"], 999);
+  const Reply last = get(c, path + "/series?since=199990");
+  EXPECT_EQ(last.body["samples"].size(), 10u);
+  EXPECT_TRUE(last.body["next_since"].is_null());
+  const Reply over = get(c, path + "/series?limit=20001");
+  EXPECT_EQ(over.status, 400);
+  EXPECT_EQ(over.body["errors"][0]["path"], "limit");
+  EXPECT_LT(healthz_worst_ms(d), 100.0);
+}
+
+// Item 3: twice the HTTP threads of clients that trickle their headers or send one byte and
+// stop, while /healthz stays fast; they are answered 408 at the deadline; a burst of 200
+// connections at once is accepted; stalled event-stream readers are dropped and do not
+// delay SIGTERM.
+TEST_F(HardeningTest, SlowClientsHoldNoThread) {
+  constexpr int kHttpThreads = 4;
+  Daemon d(db(), {"--http-threads", std::to_string(kHttpThreads), "--max-subscribers", "3",
+                  "--request-timeout-s", "3"});
+  std::vector<int> slow;
+  for (int i = 0; i < 2 * kHttpThreads; ++i) {
+    slow.push_back(connect_to(d.port()));
+    send_all(slow.back(), i % 2 ? "G" : "GET /healthz HTTP/1.1\r\nHo");
+  }
+  for (int i = 0; i < 40; ++i) slow.push_back(connect_to(d.port()));  // silent
+  std::atomic<bool> trickling{true};
+  std::thread trickle([&] {
+    while (trickling) {
+      for (int i = 0; i < 2 * kHttpThreads; i += 2) send_all(slow[i], "x");
+      std::this_thread::sleep_for(milliseconds(200));
+    }
+  });
+  std::this_thread::sleep_for(milliseconds(300));
+  EXPECT_LT(healthz_worst_ms(d), 100.0);
+  // The tricklers sent something: at the deadline they get a 408 naming it.
+  const std::string answer = read_until_closed(slow[0], milliseconds(6000));
+  trickling = false;
+  trickle.join();
+  EXPECT_EQ(answer.substr(0, 12), "HTTP/1.1 408");
+  EXPECT_NE(answer.find("/problems/request-timeout"), std::string::npos);
+  for (const int fd : slow) ::close(fd);
+
+  // 200 connections opened at once, then each sends its request.
+  std::vector<int> burst;
+  for (int i = 0; i < 200; ++i) burst.push_back(connect_to(d.port()));
+  int answered = 0;
+  for (const int fd : burst) {
+    if (fd < 0) continue;
+    send_all(fd, "GET /healthz HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
+  }
+  for (const int fd : burst) {
+    if (fd >= 0 && read_until_closed(fd, milliseconds(5000)).rfind("HTTP/1.1 200", 0) == 0) {
+      ++answered;
+    }
+    ::close(fd);
+  }
+  EXPECT_EQ(answered, 200);
+
+  // Three event streams whose readers never read, on a case that writes samples fast.
+  auto c = d.client();
+  const Reply posted = post(c, "/v1/cases", slow_case(20.0, 1, "stalled"));
+  ASSERT_EQ(posted.status, 202);
+  const std::string events = "GET /v1/cases/" + std::to_string(posted.body["id"].get<long>()) +
+                             "/events HTTP/1.1\r\nHost: x\r\n\r\n";
+  std::vector<int> stalled;
+  for (int i = 0; i < 3; ++i) {
+    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+    const int small = 4096;
+    setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &small, sizeof small);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_port = htons(static_cast<std::uint16_t>(d.port()));
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ASSERT_EQ(::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+    send_all(fd, events);
+    stalled.push_back(fd);
+  }
+  EXPECT_LT(healthz_worst_ms(d), 100.0);
+  // A stream whose client takes nothing for the write stall (10 s) is dropped: the slots
+  // come back (a fourth stream is served) well before the case ends.
+  const bool freed = wait_until(
+      [&] {
+        auto h = d.client();
+        const auto r = h.Get("/metrics");
+        return r && r->body.find("aeroel_sse_subscribers 0") != std::string::npos;
+      },
+      std::chrono::seconds(30));
+  EXPECT_TRUE(freed);
+  const auto stop_start = steady_clock::now();
+  EXPECT_EQ(d.stop(), 0);
+  EXPECT_LT(ms_since(stop_start), 5000.0);
+  for (const int fd : stalled) ::close(fd);
+}
+
+// Item 4: a state that overflows fails; a large structure's DELETE lands inside its step and
+// ends it cancelled; the work limit counts what the dense Newton solve costs.
+TEST_F(HardeningTest, RunsEndAsWhatTheyAre) {
+  Daemon d(db());
+  auto c = d.client();
+  const Json overflow = {{"preset", "free-chain"},
+                         {"overrides", {{"initial_velocity.translation_m_per_s", {1e200, 0}}}}};
+  const Reply posted = post(c, "/v1/cases", overflow.dump());
+  ASSERT_EQ(posted.status, 202) << posted.text;
+  const std::string path = "/v1/cases/" + std::to_string(posted.body["id"].get<long>());
+  ASSERT_TRUE(wait_until([&] { return finished(get(c, path).body["status"]); }));
+  const Reply ended = get(c, path);
+  EXPECT_EQ(ended.body["status"], "failed");
+  EXPECT_NE(ended.body["error"].get<std::string>().find("not finite"), std::string::npos)
+      << ended.body["error"];
+
+  const auto large = [](double t_end_s) {
+    return Json{{"preset", "cantilever-gravity"},
+                {"overrides",
+                 {{"members[0].elements", 1000}, {"time.dt_s", 0.001}, {"time.t_end_s", t_end_s}}}}
+        .dump();
+  };
+  const Reply too_much = post(c, "/v1/cases", large(1000.0));
+  EXPECT_EQ(too_much.status, 422);
+  EXPECT_NE(too_much.text.find("unknowns^3 x steps"), std::string::npos) << too_much.text;
+
+  const Reply big = post(c, "/v1/cases", large(0.3));
+  ASSERT_EQ(big.status, 202) << big.text;
+  const std::string big_path = "/v1/cases/" + std::to_string(big.body["id"].get<long>());
+  ASSERT_TRUE(wait_until([&] { return get(c, big_path).body["status"] == "running"; }));
+  std::this_thread::sleep_for(milliseconds(500));
+  const auto cancel_start = steady_clock::now();
+  EXPECT_EQ(del(c, big_path).status, 202);
+  ASSERT_TRUE(wait_until([&] { return finished(get(c, big_path).body["status"]); },
+                         std::chrono::seconds(60)));
+  const double cancel_ms = ms_since(cancel_start);
+  std::cout << "1000-element structure: DELETE to cancelled in " << cancel_ms << " ms\n";
+  EXPECT_EQ(get(c, big_path).body["status"], "cancelled");
+  // One Newton iteration of 3003 unknowns: a factorization of about 2 s here.
+  EXPECT_LT(cancel_ms, 10000.0);
+  EXPECT_LT(healthz_worst_ms(d), 100.0);
+}
+
+// Item 5: the API's answers to what is not HTTP or JSON as it should be.
+TEST_F(HardeningTest, MalformedRequestsGetTheRightAnswer) {
+  const std::string token = "s3cret-token";
+  const fs::path token_file = dir_ / "token";
+  std::ofstream(token_file) << token << "\n";
+  Daemon d(db(), {"--token-file", token_file.string()});
+  const std::string auth = "Authorization: Bearer " + token + "\r\n";
+
+  const RawReply utf8 = raw_request(d.port(), post_bytes("{\"kind\": \"\xff\xfe\"}", auth));
+  EXPECT_EQ(utf8.status, 400);
+  EXPECT_NE(rule_of(utf8.body).find("byte 11"), std::string::npos) << rule_of(utf8.body);
+  const RawReply nul =
+      raw_request(d.port(), post_bytes(std::string("{\"kind\": \"flow\"}\0garbage", 24), auth));
+  EXPECT_EQ(nul.status, 400);
+  EXPECT_NE(rule_of(nul.body).find("NUL byte"), std::string::npos);
+  const RawReply trailing = raw_request(d.port(), post_bytes("{\"kind\": \"flow\"} {}", auth));
+  EXPECT_EQ(trailing.status, 400);
+  const RawReply twice =
+      raw_request(d.port(), post_bytes(R"({"preset": "free-chain", "preset": "agard-ct3"})", auth));
+  EXPECT_EQ(twice.status, 400);
+  EXPECT_NE(rule_of(twice.body).find("the key preset is given twice"), std::string::npos);
+
+  for (const char* method : {"PUT", "PATCH", "OPTIONS"}) {
+    const RawReply r = raw_request(
+        d.port(), std::string(method) + " /v1/cases HTTP/1.1\r\nHost: x\r\n" + auth + "\r\n");
+    EXPECT_EQ(r.status, 405) << method;
+    EXPECT_NE(r.head.find("Allow: GET, HEAD, POST"), std::string::npos) << r.head;
+  }
+  const RawReply long_uri = raw_request(
+      d.port(), "GET /v1/cases?x=" + std::string(9000, 'a') + " HTTP/1.1\r\nHost: x\r\n\r\n");
+  EXPECT_EQ(long_uri.status, 414);
+  EXPECT_EQ(long_uri.body.value("title", ""), "URI Too Long");
+  EXPECT_NE(long_uri.body.value("detail", "").find("8192"), std::string::npos);
+
+  // RFC 7235: the scheme is case-insensitive; the token is not.
+  for (const char* scheme : {"bearer", "BEARER", "Bearer"}) {
+    const RawReply r = raw_request(d.port(), "GET /v1/cases HTTP/1.1\r\nHost: x\r\nAuthorization: " +
+                                                 std::string(scheme) + " " + token + "\r\n\r\n");
+    EXPECT_EQ(r.status, 200) << scheme;
+  }
+  const RawReply wrong = raw_request(
+      d.port(), "GET /v1/cases HTTP/1.1\r\nHost: x\r\nAuthorization: Bearer S3CRET-TOKEN\r\n\r\n");
+  EXPECT_EQ(wrong.status, 401);
+  EXPECT_LT(healthz_worst_ms(d), 100.0);
+}
+
+// Item 6: a method is a label only if it is an HTTP method; every label is escaped.
+TEST_F(HardeningTest, MetricsLabelsCannotBeInjected) {
+  Daemon d(db());
+  raw_request(d.port(), "X\"}\nevil 1 HTTP/1.1\r\nHost: x\r\n\r\n");
+  for (int i = 0; i < 20; ++i) {
+    raw_request(d.port(), "M" + std::to_string(i) + " / HTTP/1.1\r\nHost: x\r\n\r\n");
+    raw_request(d.port(), "GET /v1/cases/1/x" + std::to_string(i) + " HTTP/1.1\r\nHost: x\r\n\r\n");
+  }
+  auto c = d.client();
+  const auto metrics = c.Get("/metrics");
+  ASSERT_TRUE(metrics && metrics->status == 200);
+  EXPECT_EQ(metrics->body.find("evil"), std::string::npos);
+  EXPECT_EQ(metrics->body.find("method=\"M1"), std::string::npos);
+  EXPECT_EQ(metrics->body.find("/x1"), std::string::npos);
+  std::istringstream lines(metrics->body);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("aeroel_http_requests_total{", 0) != 0) continue;
+    const std::string method = line.substr(line.find("method=\"") + 8);
+    const std::string name = method.substr(0, method.find('"'));
+    EXPECT_TRUE(name == "GET" || name == "POST" || name == "other" || name == "DELETE") << line;
+  }
+  EXPECT_LT(healthz_worst_ms(d), 100.0);
+}
+
+// Item 7: /readyz says what the store can do; a damaged or empty database is refused at
+// start with a message.
+TEST_F(HardeningTest, ReadinessReflectsTheStore) {
+  {
+    // A file-size limit a little above the new database: once the WAL reaches it, writes
+    // fail as on a full disk (SIGXFSZ ignored, so write(2) returns EFBIG).
+    Daemon d(db(), {"--max-queue", "1000"}, [] {
+      signal(SIGXFSZ, SIG_IGN);
+      rlimit limit{256 * 1024, 256 * 1024};
+      setrlimit(RLIMIT_FSIZE, &limit);
+    });
+    auto c = d.client();
+    const Reply at_start = get(c, "/readyz");
+    EXPECT_EQ(at_start.status, 200) << at_start.text;
+    // Cases to store and to run (their samples are written too) until a write fails.
+    int refused = 0;
+    for (int i = 0; i < 1000 && refused == 0; ++i) {
+      refused += post(c, "/v1/cases", slow_case(0.5, 1, "filler")).status >= 500;
+    }
+    EXPECT_GT(refused, 0);
+    const Reply ready = get(c, "/readyz");
+    EXPECT_EQ(ready.status, 503) << ready.text;
+    EXPECT_EQ(ready.body["database_writable"], false);
+    EXPECT_FALSE(ready.body.value("database_write_error", "").empty());
+    EXPECT_LT(healthz_worst_ms(d), 100.0);
+  }
+  {
+    // A disk with less free space than the service needs (here: more than any disk has).
+    Daemon d(dir_ / "small-disk.db", {"--min-free-mb", "1000000000000"});
+    auto c = d.client();
+    const Reply ready = get(c, "/readyz");
+    EXPECT_EQ(ready.status, 503);
+    EXPECT_NE(ready.body.value("database_write_error", "").find("bytes free"), std::string::npos)
+        << ready.text;
+  }
+  // A database whose cases table is overwritten: refused at start, naming the check.
+  const fs::path damaged = dir_ / "damaged.db";
+  {
+    Daemon d(damaged);
+    auto c = d.client();
+    for (int i = 0; i < 3; ++i) post(c, "/v1/cases", slow_case(0.01));
+    EXPECT_EQ(d.stop(), 0);
+  }
+  {
+    std::fstream f(damaged, std::ios::in | std::ios::out | std::ios::binary);
+    // Page 2 onwards holds the tables (page 1 is the header and the schema).
+    f.seekp(4096);
+    const std::string garbage(4 * 4096, '\x5a');
+    f.write(garbage.data(), static_cast<std::streamsize>(garbage.size()));
+  }
+  const auto [damaged_exit, damaged_log] =
+      run_to_exit({AEROELD_BINARY, "--listen", "127.0.0.1:0", "--db", damaged.string()});
+  EXPECT_EQ(damaged_exit, 1);
+  EXPECT_NE(damaged_log.find("failed its integrity check"), std::string::npos) << damaged_log;
+
+  const fs::path empty = dir_ / "empty.db";
+  std::ofstream(empty).close();
+  const auto [empty_exit, empty_log] =
+      run_to_exit({AEROELD_BINARY, "--listen", "127.0.0.1:0", "--db", empty.string()});
+  EXPECT_EQ(empty_exit, 1);
+  EXPECT_NE(empty_log.find("empty file (0 bytes)"), std::string::npos) << empty_log;
+
+  Daemon fresh(dir_ / "fresh.db");
+  auto c = fresh.client();
+  EXPECT_EQ(get(c, "/readyz").status, 200);
+}
+
+// Item 8: a second daemon on the same port or the same database does not start.
+TEST_F(HardeningTest, OneDaemonPerPortAndPerDatabase) {
+  Daemon first(db());
+  const auto [port_exit, port_log] =
+      run_to_exit({AEROELD_BINARY, "--listen", "127.0.0.1:" + std::to_string(first.port()), "--db",
+                   (dir_ / "other.db").string()});
+  EXPECT_EQ(port_exit, 1);
+  EXPECT_NE(port_log.find("cannot listen on 127.0.0.1:" + std::to_string(first.port())),
+            std::string::npos)
+      << port_log;
+  const auto [db_exit, db_log] =
+      run_to_exit({AEROELD_BINARY, "--listen", "127.0.0.1:0", "--db", db().string()});
+  EXPECT_EQ(db_exit, 1);
+  EXPECT_NE(db_log.find("in use by another process"), std::string::npos) << db_log;
+  auto c = first.client();
+  EXPECT_EQ(get(c, "/readyz").status, 200);
+  EXPECT_LT(healthz_worst_ms(first), 100.0);
+}
+
+// Item 9: the token from a file or the environment, so that it is not in the command line.
+TEST_F(HardeningTest, TokenComesFromAFileOrTheEnvironment) {
+  const auto [help_exit, help] = run_to_exit({AEROELD_BINARY, "--help"});
+  EXPECT_EQ(help_exit, 0);
+  EXPECT_NE(help.find("--token-file"), std::string::npos);
+  EXPECT_NE(help.find("AEROELD_TOKEN"), std::string::npos);
+  const fs::path token_file = dir_ / "token";
+  std::ofstream(token_file) << "from-a-file\n";
+  Daemon d(db(), {"--token-file", token_file.string()});
+  std::ifstream cmdline("/proc/" + std::to_string(d.pid()) + "/cmdline");
+  const std::string args((std::istreambuf_iterator<char>(cmdline)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(args.find("from-a-file"), std::string::npos);
+  auto anonymous = d.client();
+  EXPECT_EQ(get(anonymous, "/v1/cases").status, 401);
+  auto with_token = d.client("from-a-file");
+  EXPECT_EQ(get(with_token, "/v1/cases").status, 200);
+  const auto [missing_exit, missing] = run_to_exit(
+      {AEROELD_BINARY, "--listen", "127.0.0.1:0", "--db", (dir_ / "x.db").string(), "--token-file",
+       (dir_ / "no-such-file").string()});
+  EXPECT_EQ(missing_exit, 2);
+  EXPECT_NE(missing.find("--token-file"), std::string::npos) << missing;
+}
+
+}  // namespace
+}  // namespace aeroel::testing
