@@ -1,0 +1,108 @@
+// Where a request ends and whether it may be served (server/request_framing.h), fed as a
+// client would send it: whole, byte by byte, or with the next request behind it.
+#include "server/request_framing.h"
+
+#include <gtest/gtest.h>
+
+namespace aeroel::server {
+namespace {
+
+FramingLimits small_limits() {
+  FramingLimits limits;
+  limits.max_head_bytes = 256;
+  limits.max_target_bytes = 64;
+  limits.max_body_bytes = 100;
+  return limits;
+}
+
+// Frames `bytes` fed one byte at a time, as the slowest client sends them.
+Framing byte_by_byte(const std::string& bytes, FramingLimits limits = small_limits()) {
+  RequestFramer framer(limits);
+  for (std::size_t n = 1; n <= bytes.size(); ++n) {
+    const Framing& f = framer.advance(std::string_view(bytes).substr(0, n));
+    if (f.state != Framing::State::incomplete) return f;
+  }
+  return framer.framing();
+}
+
+TEST(RequestFraming, FindsTheEndOfEachKindOfBody) {
+  const std::string get = "GET / HTTP/1.1\r\nHost: x\r\n\r\n";
+  const std::string length = "POST /v1/cases HTTP/1.1\r\nContent-Length: 5\r\n\r\nhello";
+  const std::string chunked =
+      "POST /v1/cases HTTP/1.1\r\nTransfer-Encoding: Chunked\r\n\r\n"
+      "5;ext=1\r\nhello\r\n3\r\n, w\r\n0\r\nTrailer: x\r\n\r\n";
+  for (const std::string& request : {get, length, chunked}) {
+    const std::string pipelined = request + "GET /next HTTP/1.1\r\n\r\n";
+    const Framing whole = RequestFramer(small_limits()).advance(pipelined);
+    EXPECT_EQ(whole.state, Framing::State::complete) << request;
+    EXPECT_EQ(whole.length, request.size()) << request;
+    const Framing slow = byte_by_byte(pipelined);
+    EXPECT_EQ(slow.state, Framing::State::complete);
+    EXPECT_EQ(slow.length, request.size());
+  }
+  // Bare LF line ends, as some clients send.
+  const std::string bare_lf = "GET / HTTP/1.1\nHost: x\n\n";
+  EXPECT_EQ(RequestFramer(small_limits()).advance(bare_lf + "GET").length, bare_lf.size());
+}
+
+TEST(RequestFraming, RefusesWhatExceedsALimitAsSoonAsItIsKnown) {
+  struct Case {
+    std::string bytes;
+    int status;
+    const char* problem;
+  };
+  const std::vector<Case> cases = {
+      {"POST / HTTP/1.1\r\nContent-Length: 101\r\n\r\n", 413, "body-too-large"},
+      {"POST / HTTP/1.1\r\nContent-Length: 73786976294838206464\r\n\r\n", 413, "body-too-large"},
+      {"POST / HTTP/1.1\r\nContent-Length: -1\r\n\r\n", 400, "bad-content-length"},
+      {"POST / HTTP/1.1\r\nContent-Length: 1e3\r\n\r\n", 400, "bad-content-length"},
+      {"POST / HTTP/1.1\r\nContent-Length: 3\r\nContent-Length: 4\r\n\r\n", 400,
+       "bad-content-length"},
+      {"POST / HTTP/1.1\r\nContent-Length: 3\r\nTransfer-Encoding: chunked\r\n\r\n", 400,
+       "ambiguous-length"},
+      {"POST / HTTP/1.1\r\nTransfer-Encoding: gzip, chunked\r\n\r\n", 501,
+       "unsupported-transfer-encoding"},
+      {"POST / HTTP/1.1\r\nTransfer-Encoding: chunked\r\n\r\n40\r\n" + std::string(64, 'a') +
+           "\r\n40\r\n",
+       413, "body-too-large"},
+      {"POST / HTTP/1.1\r\nTransfer-Encoding: chunked\r\n\r\nzz\r\n", 400, "bad-chunk"},
+      {"GET /" + std::string(70, 'a') + " HTTP/1.1\r\n\r\n", 414, "uri-too-long"},
+      {"GET / HTTP/1.1\r\nX: " + std::string(300, 'h'), 431, "headers-too-large"},
+  };
+  for (const Case& c : cases) {
+    const Framing f = byte_by_byte(c.bytes);
+    EXPECT_EQ(f.state, Framing::State::refused) << c.bytes.substr(0, 80);
+    EXPECT_EQ(f.status, c.status) << c.bytes.substr(0, 80);
+    EXPECT_EQ(f.problem, c.problem) << c.bytes.substr(0, 80);
+    EXPECT_FALSE(f.detail.empty());
+  }
+  // At the limit is within it.
+  const std::string at_limit =
+      "POST / HTTP/1.1\r\nContent-Length: 100\r\n\r\n" + std::string(100, 'b');
+  EXPECT_EQ(byte_by_byte(at_limit).state, Framing::State::complete);
+}
+
+TEST(RequestFraming, ReportsExpectContinueOnlyForABody) {
+  RequestFramer framer(small_limits());
+  const std::string head =
+      "POST / HTTP/1.1\r\nexpect: 100-continue\r\nContent-Length: 4\r\n\r\n";
+  const Framing& f = framer.advance(head);
+  EXPECT_EQ(f.state, Framing::State::incomplete);
+  EXPECT_TRUE(f.expect_continue);
+  EXPECT_EQ(head.substr(f.expect_at, 6), "expect");
+  EXPECT_EQ(framer.advance(head + "body").state, Framing::State::complete);
+  EXPECT_FALSE(RequestFramer(small_limits())
+                   .advance("GET / HTTP/1.1\r\nExpect: 100-continue\r\n\r\n")
+                   .expect_continue);
+}
+
+TEST(RequestFraming, ResetFramesTheNextRequest) {
+  RequestFramer framer(small_limits());
+  EXPECT_EQ(framer.advance("GET /a HTTP/1.1\r\n\r\n").length, 19u);
+  framer.reset();
+  EXPECT_EQ(framer.advance("GET /a HTTP/1.1\r").state, Framing::State::incomplete);
+  EXPECT_EQ(framer.advance("GET /a HTTP/1.1\r\n\r\n").state, Framing::State::complete);
+}
+
+}  // namespace
+}  // namespace aeroel::server
