@@ -1,15 +1,40 @@
 #include "api/case.h"
 
+#include <cmath>
+#include <optional>
 #include <string>
 
 namespace aeroel::api {
 
 namespace {
 
+// The first number of `value` that is not finite, by path ("" when there is none).
+std::optional<std::string> non_finite_at(const Json& value, const std::string& path) {
+  if (value.is_number_float() && !std::isfinite(value.get<double>())) return path;
+  if (value.is_object()) {
+    for (const auto& [key, item] : value.items()) {
+      if (auto at = non_finite_at(item, path.empty() ? key : path + "." + key)) return at;
+    }
+  } else if (value.is_array()) {
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      if (auto at = non_finite_at(value[i], path + "[" + std::to_string(i) + "]")) return at;
+    }
+  }
+  return std::nullopt;
+}
+
 template <class KindCase>
 Result<Case> parse_as(const Json& document) {
   Result<KindCase> parsed = KindCase::parse(document);
   if (!parsed.ok()) return parsed.errors();
+  // Every input is finite, but what the case derives from them (a default centre of mass,
+  // say) can overflow; such a case would print `null` in its filled-in document and not
+  // parse again.
+  if (const auto at = non_finite_at(parsed.value().filled, "")) {
+    return FieldError{*at, nullptr,
+                      "works out to a non-finite number from the inputs (a coordinate, size "
+                      "or mass too large?)"};
+  }
   return Case{CaseBody(std::move(parsed).value())};
 }
 

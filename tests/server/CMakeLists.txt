@@ -56,3 +56,13 @@ target_compile_definitions(service_hardening_test PRIVATE AEROELD_BINARY="$<TARG
 add_dependencies(service_hardening_test aeroeld)
 gtest_discover_tests(service_hardening_test
                      PROPERTIES LABELS service RUN_SERIAL TRUE DISCOVERY_TIMEOUT 60)
+
+# The fuzz target of the service's inputs (request framing, JSON text, cases, overrides),
+# run by a seeded generator for a fixed number of inputs; docs/service.md says how to run
+# it longer, or under clang's libFuzzer.
+add_executable(input_fuzz fuzz_driver.cc input_fuzz_target.cc)
+target_link_libraries(input_fuzz PRIVATE aeroel_service)
+add_test(NAME InputFuzz
+         COMMAND input_fuzz --inputs 100000 --out ${CMAKE_BINARY_DIR}/artifacts/input_fuzz_failure.bin
+                 ${PROJECT_SOURCE_DIR}/tests/api/small_boundary.json)
+set_tests_properties(InputFuzz PROPERTIES LABELS unit TIMEOUT 900)
