@@ -60,7 +60,12 @@ void ConnectionGate::admit(int fd) {
   setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &yes, sizeof yes);
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (!stopped_ && open_ < settings_.max_connections) {
+    // Past max_connections a new connection is still taken while the gate can make room
+    // by closing the connection that has waited longest without a complete request: a
+    // flood of idle or trickling sockets then evicts itself, and a client that sends its
+    // request at once (a health check) is served.
+    if (!stopped_ && (open_ < settings_.max_connections || waiting_count_ > 0) &&
+        open_ < settings_.max_connections + settings_.max_connections / 4) {
       ++open_;
       incoming_.push_back(std::make_unique<Connection>(fd, settings_.limits));
       incoming_.back()->deadline = Clock::now() + settings_.idle_timeout;
@@ -143,9 +148,26 @@ void ConnectionGate::run() {
 
 void ConnectionGate::take_incoming() {
   std::vector<std::unique_ptr<Connection>> incoming;
+  std::size_t over = 0;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     incoming.swap(incoming_);
+    over = open_ > settings_.max_connections ? open_ - settings_.max_connections : 0;
+  }
+  // Make room before the newcomers join: the longest-waiting connections go first.
+  while (over > 0 && !waiting_.empty()) {
+    auto oldest = waiting_.begin();
+    for (auto it = waiting_.begin(); it != waiting_.end(); ++it) {
+      if (it->second->waiting_since < oldest->second->waiting_since) oldest = it;
+    }
+    const int fd = oldest->first;
+    send_best_effort(fd, problem_response(503, "too-many-connections",
+                                          "this service serves at most " +
+                                              std::to_string(settings_.max_connections) +
+                                              " connections at once; this one waited longest"));
+    refused_(503);
+    close_waiting(fd);
+    --over;
   }
   for (auto& c : incoming) watch(std::move(c));
 }
@@ -159,7 +181,9 @@ void ConnectionGate::watch(std::unique_ptr<Connection> connection) {
   event.data.fd = fd;
   epoll_ctl(epoll_fd_, EPOLL_CTL_ADD, fd, &event);
   const bool pipelined = !connection->bytes.empty();
+  connection->waiting_since = Clock::now();
   waiting_[fd] = std::move(connection);
+  set_waiting_count();
   if (pipelined) frame(fd);
 }
 
@@ -185,8 +209,15 @@ void ConnectionGate::on_readable(int fd) {
     return;
   }
   if (was_empty) c.deadline = Clock::now() + settings_.request_timeout;
-  // A client may half-close after its request (nc, shutdown(SHUT_WR)): it is still answered.
-  if (frame(fd) && ended) close_waiting(fd);
+  // A client may half-close after its request (nc, shutdown(SHUT_WR)): it is still answered;
+  // one that half-closes in the middle of a request is told so.
+  if (frame(fd) && ended) {
+    if (!c.draining && !c.bytes.empty()) {
+      answer_and_drain(c, 400, "incomplete-request",
+                       "the connection was closed before the request was complete");
+    }
+    close_waiting(fd);
+  }
 }
 
 bool ConnectionGate::frame(int fd) {
@@ -209,6 +240,7 @@ bool ConnectionGate::frame(int fd) {
   epoll_ctl(epoll_fd_, EPOLL_CTL_DEL, fd, nullptr);
   std::unique_ptr<Connection> ready = std::move(waiting_.at(fd));
   waiting_.erase(fd);
+  set_waiting_count();
   ready_(std::move(ready));
   return false;
 }
@@ -229,6 +261,12 @@ void ConnectionGate::close_waiting(int fd) {
   waiting_.erase(fd);
   std::lock_guard<std::mutex> lock(mutex_);
   --open_;
+  waiting_count_ = waiting_.size();
+}
+
+void ConnectionGate::set_waiting_count() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  waiting_count_ = waiting_.size();
 }
 
 void ConnectionGate::expire(Clock::time_point now) {

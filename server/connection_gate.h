@@ -28,6 +28,7 @@ struct Connection {
   bool continued = false;  // "100 Continue" sent for the current request
   bool draining = false;   // answered and closing: read and discard until the deadline
   std::chrono::steady_clock::time_point deadline;
+  std::chrono::steady_clock::time_point waiting_since;  // entered the gate (this time)
 };
 
 struct GateSettings {
@@ -47,7 +48,9 @@ class ConnectionGate {
   ConnectionGate(const ConnectionGate&) = delete;
   ConnectionGate& operator=(const ConnectionGate&) = delete;
 
-  // A new connection (from the accepting thread); over max_connections it is answered 503.
+  // A new connection (from the accepting thread). Over max_connections the connection that
+  // has waited longest without a complete request makes room for it (answered 503); with
+  // none to evict, the new one is answered 503.
   void admit(int fd);
   // A connection whose response is out and which stays open for its next request.
   void resume(std::unique_ptr<Connection> connection);
@@ -69,6 +72,7 @@ class ConnectionGate {
   void answer_and_drain(Connection& c, int status, const std::string& type,
                         const std::string& detail);
   void close_waiting(int fd);
+  void set_waiting_count();
   void expire(std::chrono::steady_clock::time_point now);
 
   const GateSettings settings_;
@@ -81,6 +85,7 @@ class ConnectionGate {
   mutable std::mutex mutex_;
   std::vector<std::unique_ptr<Connection>> incoming_;
   std::size_t open_ = 0;
+  std::size_t waiting_count_ = 0;  // waiting_.size(), for admit() on the accepting thread
   bool stopped_ = false;
 
   // Owned by the gate's thread.

@@ -257,10 +257,26 @@ void get_results(Service& s, const httplib::Request& req, httplib::Response& res
   res.set_content(*r->summary_json, kJsonType);
 }
 
+// A bulk response (a series, a file) holds a handler thread for as long as its client takes
+// to read it; at most max_downloads do at once, so that slow readers cannot take every
+// thread (the event streams have their own cap). False, with a 503, when none is free.
+bool take_download_slot(Service& s, httplib::Response& res) {
+  if (++s.metrics.downloads > s.config.max_downloads) {
+    --s.metrics.downloads;
+    res.set_header("Retry-After", "5");
+    problem(res, 503, "too-many-downloads",
+            "this service sends at most " + std::to_string(s.config.max_downloads) +
+                " series or files at once");
+    return false;
+  }
+  return true;
+}
+
 // The stored CSV rows after `since`, header first, written as they are read in batches, so
 // that a series of any length costs one batch of memory.
 void stream_series_csv(Service& s, const db::CaseRecord& r, std::int64_t since,
                        httplib::Response& res) {
+  if (!take_download_slot(s, res)) return;
   struct Cursor {
     std::int64_t after;
     bool header_sent = false;
@@ -284,7 +300,8 @@ void stream_series_csv(Service& s, const db::CaseRecord& r, std::int64_t since,
         if (!text.empty() && !sink.write(text.data(), text.size())) return false;
         if (static_cast<int>(batch.size()) < kSeriesBatch) sink.done();
         return true;
-      });
+      },
+      [&s](bool) { --s.metrics.downloads; });
 }
 
 // The stored series after `since`: as CSV text, all of it, streamed (exactly series.csv
@@ -324,23 +341,54 @@ void get_series(Service& s, const httplib::Request& req, httplib::Response& res)
     stream_series_csv(s, *r, since, res);
     return;
   }
-  const std::vector<std::string> columns = csv_columns(r->series_header.value_or(""));
-  // One more row than the page, to know whether another page follows.
-  const std::vector<db::SampleRow> rows = s.store.samples(r->id, since, limit + 1);
-  const bool more = static_cast<int>(rows.size()) > limit;
-  const std::size_t count = more ? static_cast<std::size_t>(limit) : rows.size();
+  if (!take_download_slot(s, res)) return;
+  struct Page {
+    std::vector<std::string> columns;
+    std::int64_t after;
+    int left;  // rows of the page still to send
+    int sent = 0;
+    bool started = false;
+  };
+  auto page = std::make_shared<Page>(
+      Page{csv_columns(r->series_header.value_or("")), since, limit});
   Json columns_json = Json::array();
-  for (const std::string& c : columns) columns_json.push_back(c);
-  // The page's text is written row by row rather than built as one document.
-  std::string text = "{\"id\":" + std::to_string(r->id) + ",\"status\":" + Json(r->status).dump() +
-                     ",\"columns\":" + columns_json.dump() + ",\"samples\":[";
-  for (std::size_t i = 0; i < count; ++i) {
-    if (i) text += ',';
-    text += series_row(columns, rows[i].row).dump();
-  }
-  text += "],\"next_since\":" + (more ? std::to_string(rows[count - 1].step) : "null") + "}\n";
+  for (const std::string& c : page->columns) columns_json.push_back(c);
+  const std::string opening = "{\"id\":" + std::to_string(r->id) +
+                              ",\"status\":" + Json(r->status).dump() +
+                              ",\"columns\":" + columns_json.dump() + ",\"samples\":[";
+  // The page is written a batch of rows at a time, as the CSV is; one row beyond the page
+  // is read to know whether another page follows.
   res.status = 200;
-  res.set_content(std::move(text), kJsonType);
+  res.set_chunked_content_provider(
+      kJsonType,
+      [&s, id = r->id, opening, page](std::size_t, httplib::DataSink& sink) {
+        std::string text;
+        if (!page->started) {
+          text = opening;
+          page->started = true;
+        }
+        const int batch = std::min(page->left, kSeriesBatch);
+        const bool final_batch = page->left <= kSeriesBatch;
+        const std::vector<db::SampleRow> rows =
+            s.store.samples(id, page->after, batch + (final_batch ? 1 : 0));
+        const int take = std::min<int>(static_cast<int>(rows.size()), batch);
+        for (int i = 0; i < take; ++i) {
+          if (page->sent++ > 0) text += ',';
+          text += series_row(page->columns, rows[static_cast<std::size_t>(i)].row).dump();
+          page->after = rows[static_cast<std::size_t>(i)].step;
+        }
+        page->left -= take;
+        const bool exhausted = static_cast<int>(rows.size()) < batch;
+        const bool last_batch = exhausted || page->left == 0;
+        const bool more = !exhausted && static_cast<int>(rows.size()) > take;
+        if (last_batch) {
+          text += "],\"next_since\":" + (more ? std::to_string(page->after) : "null") + "}\n";
+        }
+        if (!text.empty() && !sink.write(text.data(), text.size())) return false;
+        if (last_batch) sink.done();
+        return true;
+      },
+      [&s](bool) { --s.metrics.downloads; });
 }
 
 void list_files(Service& s, const httplib::Request& req, httplib::Response& res) {
@@ -363,13 +411,20 @@ void get_file(Service& s, const httplib::Request& req, httplib::Response& res) {
     stream_series_csv(s, *r, -1, res);
     return;
   }
-  const std::optional<db::FileRecord> f = s.store.file(r->id, name);
+  std::optional<db::FileRecord> f = s.store.file(r->id, name);
   if (!f) {
     problem(res, 404, "unknown-file",
             "case " + std::to_string(r->id) + " has no file " + name);
     return;
   }
-  res.set_content(f->body, f->content_type.c_str());
+  if (!take_download_slot(s, res)) return;
+  auto body = std::make_shared<std::string>(std::move(f->body));
+  res.set_content_provider(
+      body->size(), f->content_type,
+      [body](std::size_t offset, std::size_t length, httplib::DataSink& sink) {
+        return sink.write(body->data() + offset, length);
+      },
+      [&s](bool) { --s.metrics.downloads; });
 }
 
 void delete_case(Service& s, const httplib::Request& req, httplib::Response& res) {
@@ -652,8 +707,13 @@ void install_api(httplib::Server& server, Service& s) {
 
   // The body is read here rather than by httplib, which would parse a form-encoded one
   // (curl -d's default type) and refuse it above 8 KiB; the gate has bounded its size.
-  server.Post("/v1/cases", [&s](const httplib::Request&, httplib::Response& res,
+  server.Post("/v1/cases", [&s](const httplib::Request& req, httplib::Response& res,
                                 const httplib::ContentReader& read) {
+    if (req.is_multipart_form_data()) {
+      problem(res, 415, "unsupported-media-type",
+              "a case is a JSON body (application/json), not a multipart form");
+      return;
+    }
     std::string body;
     read([&body](const char* data, std::size_t size) {
       body.append(data, size);

@@ -108,6 +108,9 @@ std::string Metrics::render(const StoreGauges& g) {
   out << "# HELP aeroel_sse_subscribers Open event streams.\n"
          "# TYPE aeroel_sse_subscribers gauge\naeroel_sse_subscribers "
       << sse_subscribers.load() << "\n";
+  out << "# HELP aeroel_downloads Series and files being sent.\n"
+         "# TYPE aeroel_downloads gauge\naeroel_downloads "
+      << downloads.load() << "\n";
 
   std::lock_guard lock(mutex_);
   out << "# HELP aeroel_run_duration_seconds Wall time of the runs this process finished.\n"

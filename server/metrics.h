@@ -22,6 +22,7 @@ class Metrics {
   void count_request(const std::string& method, const std::string& route, int status);
   void record_run(const std::string& status, double duration_s);
   std::atomic<int> sse_subscribers{0};
+  std::atomic<int> downloads{0};  // series and files being sent
 
   std::string render(const StoreGauges& gauges);
 

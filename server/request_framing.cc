@@ -8,6 +8,8 @@ namespace aeroel::server {
 namespace {
 
 constexpr std::size_t kMaxChunkLine = 1024;
+// The method, the version and their spaces around a target: "OPTIONS " + " HTTP/1.1\r\n".
+constexpr std::size_t kMaxMethodAndVersion = 32;
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
@@ -41,7 +43,7 @@ std::size_t RequestFramer::line_end(std::string_view bytes, std::size_t from) {
 void RequestFramer::reset() {
   framing_ = Framing{};
   phase_ = Phase::head;
-  scanned_ = pos_ = body_end_ = chunk_left_ = body_bytes_ = 0;
+  scanned_ = pos_ = body_end_ = chunk_left_ = body_bytes_ = trailer_bytes_ = 0;
   chunked_ = false;
 }
 
@@ -55,27 +57,65 @@ void RequestFramer::refuse(int status, const char* problem, std::string detail) 
 
 void RequestFramer::parse_head(std::string_view head) {
   std::size_t at = line_end(head, 0);
-  const std::string_view request_line = head.substr(0, at);
+  const std::string_view request_line = trim(head.substr(0, at));
+  // RFC 9112 §3: method SP request-target SP HTTP-version, nothing else.
   const std::size_t first_space = request_line.find(' ');
   const std::size_t second_space = request_line.find(' ', first_space + 1);
-  if (first_space != std::string_view::npos && second_space != std::string_view::npos &&
-      second_space - first_space - 1 > limits_.max_target_bytes) {
+  if (first_space == std::string_view::npos || second_space == std::string_view::npos ||
+      request_line.find(' ', second_space + 1) != std::string_view::npos) {
+    refuse(400, "bad-request-line", "the request line must be METHOD TARGET HTTP/1.1");
+    return;
+  }
+  const std::string_view method = request_line.substr(0, first_space);
+  const std::string_view target = request_line.substr(first_space + 1, second_space - first_space - 1);
+  const std::string_view version = request_line.substr(second_space + 1);
+  if (target.size() > limits_.max_target_bytes) {
     refuse(414, "uri-too-long",
-           "the request target is " + std::to_string(second_space - first_space - 1) +
+           "the request target is " + std::to_string(target.size()) +
                " bytes; this service reads at most " + std::to_string(limits_.max_target_bytes));
     return;
   }
+  if (version != "HTTP/1.1" && version != "HTTP/1.0") {
+    refuse(version.substr(0, 5) == "HTTP/" ? 505 : 400, "unsupported-version",
+           "this service speaks HTTP/1.1 (and 1.0), not '" + std::string(version.substr(0, 20)) + "'");
+    return;
+  }
+  static const char* const kMethods[] = {"GET", "HEAD", "POST", "PUT", "DELETE", "PATCH", "OPTIONS"};
+  bool known = false;
+  for (const char* m : kMethods) known = known || method == m;
+  if (!known) {
+    refuse(501, "unsupported-method",
+           "the method '" + std::string(method.substr(0, 20)) +
+               "' is not one this service implements (methods are case-sensitive)");
+    return;
+  }
   bool has_length = false;
+  bool has_host = false;
   std::size_t length = 0;
   while (at < head.size()) {
     const std::size_t start = at;
     at = line_end(head, at);
     if (at == std::string_view::npos) at = head.size();
     const std::string_view line = head.substr(start, at - start);
+    if (trim(line).empty()) continue;  // the blank line that ends the head
+    // RFC 9112 §5.1 and §5.2: whitespace before the colon and line folding must be
+    // refused, since a proxy in front could read such a header otherwise than we do.
+    if (line.front() == ' ' || line.front() == '\t') {
+      refuse(400, "bad-header", "a header line starts with whitespace (obsolete line folding)");
+      return;
+    }
     const std::size_t colon = line.find(':');
-    if (colon == std::string_view::npos) continue;  // the blank line; httplib judges the rest
+    if (colon == std::string_view::npos || colon == 0) {
+      refuse(400, "bad-header", "a header line has no name followed by ':'");
+      return;
+    }
     const std::string_view name = line.substr(0, colon);
+    if (name.back() == ' ' || name.back() == '\t') {
+      refuse(400, "bad-header", "whitespace between a header's name and its ':'");
+      return;
+    }
     const std::string_view value = trim(line.substr(colon + 1));
+    if (equals_ignoring_case(name, "host")) has_host = true;
     if (equals_ignoring_case(name, "content-length")) {
       std::size_t parsed = 0;
       bool over = false;
@@ -125,6 +165,10 @@ void RequestFramer::parse_head(std::string_view head) {
     refuse(400, "ambiguous-length", "both Transfer-Encoding and Content-Length are given");
     return;
   }
+  if (version == "HTTP/1.1" && !has_host) {
+    refuse(400, "missing-host", "an HTTP/1.1 request must have a Host header (RFC 9112 §3.2)");
+    return;
+  }
   framing_.expect_continue = framing_.expect_continue && (chunked_ || length > 0);
   pos_ = head.size();
   if (chunked_) {
@@ -133,6 +177,18 @@ void RequestFramer::parse_head(std::string_view head) {
     phase_ = Phase::body_length;
     body_end_ = head.size() + length;
   }
+}
+
+bool RequestFramer::request_line_too_long(std::string_view bytes) {
+  // The request line, ended or not, longer than any target allowed: 414 rather than the
+  // head's 431, since the target is what is too long.
+  const std::size_t line = std::min(bytes.find('\n'), bytes.size());
+  if (line <= limits_.max_target_bytes + kMaxMethodAndVersion) return false;
+  refuse(414, "uri-too-long",
+         "the request line passes " + std::to_string(line) +
+             " bytes; this service reads a target of at most " +
+             std::to_string(limits_.max_target_bytes));
+  return true;
 }
 
 const Framing& RequestFramer::advance(std::string_view bytes) {
@@ -152,6 +208,7 @@ const Framing& RequestFramer::advance(std::string_view bytes) {
     }
     if (end == std::string_view::npos) {
       scanned_ = bytes.size();
+      if (request_line_too_long(bytes)) return framing_;
       if (bytes.size() > limits_.max_head_bytes) {
         refuse(431, "headers-too-large",
                "the request line and headers exceed " + std::to_string(limits_.max_head_bytes) +
@@ -160,6 +217,7 @@ const Framing& RequestFramer::advance(std::string_view bytes) {
       return framing_;
     }
     if (end > limits_.max_head_bytes) {
+      if (request_line_too_long(bytes)) return framing_;
       refuse(431, "headers-too-large",
              "the request line and headers are " + std::to_string(end) +
                  " bytes; this service reads at most " + std::to_string(limits_.max_head_bytes));
@@ -225,12 +283,14 @@ const Framing& RequestFramer::advance(std::string_view bytes) {
       }
       case Phase::trailers: {
         const std::size_t end = line_end(bytes, pos_);
-        if (end == std::string_view::npos) {
-          if (bytes.size() - pos_ > limits_.max_head_bytes) {
-            refuse(431, "headers-too-large", "the chunked trailers are too large");
-          }
+        const std::size_t line = (end == std::string_view::npos ? bytes.size() : end) - pos_;
+        if (trailer_bytes_ + line > limits_.max_head_bytes) {
+          refuse(431, "headers-too-large",
+                 "the chunked trailers exceed " + std::to_string(limits_.max_head_bytes) + " bytes");
           return framing_;
         }
+        if (end == std::string_view::npos) return framing_;
+        trailer_bytes_ += line;
         const bool blank = end - pos_ <= 2 && (bytes[pos_] == '\r' || bytes[pos_] == '\n');
         pos_ = end;
         if (blank) phase_ = Phase::done;

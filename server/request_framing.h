@@ -1,8 +1,11 @@
 // Where one HTTP/1.1 request ends in the bytes a connection has sent, and whether it may be
 // served at all, decided before a handler thread sees it: the message body's length comes
 // from Content-Length or chunked transfer coding as RFC 9112 §6 says, and every limit (head
-// size, target length, body size) is enforced on the bytes as they arrive, so that no
-// request is read whole before it is refused.
+// size, target length, body size, trailers) is enforced on the bytes as they arrive, so that
+// no request is read whole before it is refused. What RFC 9112 says a server must reject
+// is refused here (a malformed request line, whitespace before a header's colon, folded
+// header lines, an HTTP/1.1 request without Host, both framings at once), so that the
+// gate and the HTTP library behind it can never disagree on where a request ends.
 #pragma once
 
 #include <cstddef>
@@ -44,6 +47,8 @@ class RequestFramer {
 
   void parse_head(std::string_view head);
   void refuse(int status, const char* problem, std::string detail);
+  // Refuses (414) and returns true when the request line is longer than any allowed target.
+  bool request_line_too_long(std::string_view bytes);
   // The end of the line starting at `from` (the index after its '\n'), or npos.
   static std::size_t line_end(std::string_view bytes, std::size_t from);
 
@@ -55,6 +60,7 @@ class RequestFramer {
   std::size_t body_end_ = 0;
   std::size_t chunk_left_ = 0;
   std::size_t body_bytes_ = 0;
+  std::size_t trailer_bytes_ = 0;
   bool chunked_ = false;
 };
 

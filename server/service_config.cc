@@ -82,7 +82,11 @@ const std::vector<Option>& options() {
        [](ServiceConfig& c, const std::string& v) { return parse_int(v, 1L, c.max_queue); }},
       {"--max-subscribers", "AEROELD_MAX_SUBSCRIBERS", "most open event streams (default 32)",
        [](ServiceConfig& c, const std::string& v) { return parse_int(v, 1, c.max_subscribers); }},
-      {"--http-threads", "AEROELD_HTTP_THREADS", "HTTP threads (default max-subscribers + 16)",
+      {"--max-downloads", "AEROELD_MAX_DOWNLOADS",
+       "most series or files sent at once; above it 503 with Retry-After (default 8)",
+       [](ServiceConfig& c, const std::string& v) { return parse_int(v, 1, c.max_downloads); }},
+      {"--http-threads", "AEROELD_HTTP_THREADS",
+       "HTTP threads (default max-subscribers + max-downloads + 16)",
        [](ServiceConfig& c, const std::string& v) { return parse_int(v, 1, c.http_threads); }},
       {"--max-connections", "AEROELD_MAX_CONNECTIONS",
        "most open HTTP connections; beyond it a new one is answered 503 (default 512)",
@@ -140,7 +144,9 @@ std::optional<std::string> parse_service_config(
     }
     if (auto e = option->set(config, value)) return flag + " " + value + ": " + *e;
   }
-  if (config.http_threads == 0) config.http_threads = config.max_subscribers + 16;
+  if (config.http_threads == 0) {
+    config.http_threads = config.max_subscribers + config.max_downloads + 16;
+  }
   // Debian's cpp-httplib (built with select) answers 500 on a socket numbered 1024 or more.
   if (config.max_connections > 900) return "--max-connections must be <= 900";
   return std::nullopt;

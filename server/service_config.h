@@ -22,7 +22,9 @@ struct ServiceConfig {
   long max_points = 100000;     // grid points (flow) or structural nodes of one case
   long max_queue = 100;         // queued cases; above it POST answers 503
   int max_subscribers = 32;     // open event streams
-  int http_threads = 0;         // 0: max_subscribers + 16, so streams never starve requests
+  int max_downloads = 8;        // series and files sent at once
+  int http_threads = 0;         // 0: max_subscribers + max_downloads + 16, so that streams
+                                // and slow readers never take every thread
   int max_connections = 512;    // open at once; a connection costs a socket, not a thread
   int request_timeout_s = 10;
   long min_free_mb = 64;        // free disk below which /readyz says not ready   // for a request's head and body to arrive in full

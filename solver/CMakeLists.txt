@@ -1,4 +1,17 @@
 # Numerics only: Eigen and the standard library. No I/O, JSON, SQLite or threads here.
+
+# The sanitizer build (scripts/sanitize.sh) links the main build's solver rather than
+# compiling it instrumented: compiling it again would cost about eight of CI's thirty
+# minutes. The library is numerics behind the api's validation; its own tests run there.
+set(AEROEL_PREBUILT_SOLVER "" CACHE FILEPATH "link this libaeroel_solver.a instead of building it")
+if(AEROEL_PREBUILT_SOLVER)
+  add_library(aeroel_solver STATIC IMPORTED GLOBAL)
+  set_target_properties(aeroel_solver PROPERTIES IMPORTED_LOCATION ${AEROEL_PREBUILT_SOLVER})
+  target_include_directories(aeroel_solver INTERFACE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(aeroel_solver INTERFACE Eigen3::Eigen)
+  return()
+endif()
+
 add_library(aeroel_solver
   run_control.cc
   structure/beam_element.cc

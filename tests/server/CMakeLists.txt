@@ -29,6 +29,7 @@ target_compile_definitions(service_stream_test PRIVATE AEROELD_BINARY="$<TARGET_
 add_dependencies(service_stream_test aeroeld)
 gtest_discover_tests(service_stream_test
                      PROPERTIES LABELS service RUN_SERIAL TRUE DISCOVERY_TIMEOUT 60)
+aeroel_fast_test_target(service_stream_test)
 
 # The Python client (clients/python, standard library only) against a real daemon.
 find_package(Python3 COMPONENTS Interpreter)
@@ -56,6 +57,7 @@ target_compile_definitions(service_hardening_test PRIVATE AEROELD_BINARY="$<TARG
 add_dependencies(service_hardening_test aeroeld)
 gtest_discover_tests(service_hardening_test
                      PROPERTIES LABELS service RUN_SERIAL TRUE DISCOVERY_TIMEOUT 60)
+aeroel_fast_test_target(service_hardening_test)
 
 # The fuzz target of the service's inputs (request framing, JSON text, cases, overrides),
 # run by a seeded generator for a fixed number of inputs; docs/service.md says how to run
@@ -66,3 +68,13 @@ add_test(NAME InputFuzz
          COMMAND input_fuzz --inputs 100000 --out ${CMAKE_BINARY_DIR}/artifacts/input_fuzz_failure.bin
                  ${PROJECT_SOURCE_DIR}/tests/api/small_boundary.json)
 set_tests_properties(InputFuzz PROPERTIES LABELS unit TIMEOUT 900)
+aeroel_fast_test_target(input_fuzz)
+# The same target under clang's libFuzzer (docs/service.md, "Fuzzing"): configure with
+# CXX=clang++ -DAEROEL_LIBFUZZER=ON.
+option(AEROEL_LIBFUZZER "build input_libfuzzer (clang)" OFF)
+if(AEROEL_LIBFUZZER)
+  add_executable(input_libfuzzer input_fuzz_target.cc)
+  target_compile_options(input_libfuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(input_libfuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(input_libfuzzer PRIVATE aeroel_service)
+endif()

@@ -7,6 +7,7 @@
 // reproduces with its seed and input number; the failing input is also written out.
 //
 //   input_fuzz [--inputs N] [--seed S] [--max-ms M] [--out FILE] [case.json ...]
+//   input_fuzz --replay FILE      (one saved input, e.g. a failure's --out file)
 //
 // Fails (exit 1) on an input that takes longer than M ms (a hang); a crash, an abort from a
 // violated property or a sanitizer report ends the process, which fails the test too.
@@ -172,6 +173,12 @@ int main(int argc, char** argv) {
     else if (a == "--seed" && i + 1 < argc) seed = std::stoull(argv[++i]);
     else if (a == "--max-ms" && i + 1 < argc) max_ms = std::stod(argv[++i]);
     else if (a == "--out" && i + 1 < argc) out_path = argv[++i];
+    else if (a == "--replay" && i + 1 < argc) {
+      const std::string input = read_file(argv[++i]);
+      LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(input.data()), input.size());
+      std::printf("input_fuzz: %zu bytes replayed; no crash or violated property\n", input.size());
+      return 0;
+    }
     else cases.push_back(Json::parse(read_file(argv[i])));
   }
   const std::vector<aeroel::api::PresetInfo> presets = aeroel::api::presets();

@@ -27,12 +27,12 @@ Framing byte_by_byte(const std::string& bytes, FramingLimits limits = small_limi
 
 TEST(RequestFraming, FindsTheEndOfEachKindOfBody) {
   const std::string get = "GET / HTTP/1.1\r\nHost: x\r\n\r\n";
-  const std::string length = "POST /v1/cases HTTP/1.1\r\nContent-Length: 5\r\n\r\nhello";
+  const std::string length = "POST /v1/cases HTTP/1.1\r\nHost: x\r\nContent-Length: 5\r\n\r\nhello";
   const std::string chunked =
-      "POST /v1/cases HTTP/1.1\r\nTransfer-Encoding: Chunked\r\n\r\n"
+      "POST /v1/cases HTTP/1.1\r\nHost: x\r\nTransfer-Encoding: Chunked\r\n\r\n"
       "5;ext=1\r\nhello\r\n3\r\n, w\r\n0\r\nTrailer: x\r\n\r\n";
   for (const std::string& request : {get, length, chunked}) {
-    const std::string pipelined = request + "GET /next HTTP/1.1\r\n\r\n";
+    const std::string pipelined = request + "GET /next HTTP/1.1\r\nHost: x\r\n\r\n";
     const Framing whole = RequestFramer(small_limits()).advance(pipelined);
     EXPECT_EQ(whole.state, Framing::State::complete) << request;
     EXPECT_EQ(whole.length, request.size()) << request;
@@ -62,12 +62,24 @@ TEST(RequestFraming, RefusesWhatExceedsALimitAsSoonAsItIsKnown) {
        "ambiguous-length"},
       {"POST / HTTP/1.1\r\nTransfer-Encoding: gzip, chunked\r\n\r\n", 501,
        "unsupported-transfer-encoding"},
-      {"POST / HTTP/1.1\r\nTransfer-Encoding: chunked\r\n\r\n40\r\n" + std::string(64, 'a') +
+      {"POST / HTTP/1.1\r\nHost: x\r\nTransfer-Encoding: chunked\r\n\r\n40\r\n" + std::string(64, 'a') +
            "\r\n40\r\n",
        413, "body-too-large"},
-      {"POST / HTTP/1.1\r\nTransfer-Encoding: chunked\r\n\r\nzz\r\n", 400, "bad-chunk"},
-      {"GET /" + std::string(70, 'a') + " HTTP/1.1\r\n\r\n", 414, "uri-too-long"},
+      {"POST / HTTP/1.1\r\nHost: x\r\nTransfer-Encoding: chunked\r\n\r\nzz\r\n", 400, "bad-chunk"},
+      {"GET /" + std::string(70, 'a') + " HTTP/1.1\r\nHost: x\r\n\r\n", 414, "uri-too-long"},
+      {"GET /" + std::string(200, 'a'), 414, "uri-too-long"},  // before the line ends
       {"GET / HTTP/1.1\r\nX: " + std::string(300, 'h'), 431, "headers-too-large"},
+      {"POST / HTTP/1.1\r\nHost: x\r\nTransfer-Encoding: chunked\r\n\r\n0\r\n" +
+           [] { std::string t; for (int i = 0; i < 40; ++i) t += "X-T: y\r\n"; return t; }(),
+       431, "headers-too-large"},  // many short trailer lines count together
+      {"GET / HTTP/1.1\r\nContent-Length : 5\r\n\r\n", 400, "bad-header"},
+      {"GET / HTTP/1.1\r\nHost: x\r\nX-A: b\r\n Content-Length: 5\r\n\r\n", 400, "bad-header"},
+      {"GET / HTTP/1.1\r\nno colon\r\n\r\n", 400, "bad-header"},
+      {"GET / HTTP/1.1\r\n\r\n", 400, "missing-host"},
+      {"GET /\r\n\r\n", 400, "bad-request-line"},
+      {"GET / HTTP/2.0\r\nHost: x\r\n\r\n", 505, "unsupported-version"},
+      {"get / HTTP/1.1\r\nHost: x\r\n\r\n", 501, "unsupported-method"},
+      {"TRACE / HTTP/1.1\r\nHost: x\r\n\r\n", 501, "unsupported-method"},
   };
   for (const Case& c : cases) {
     const Framing f = byte_by_byte(c.bytes);
@@ -78,30 +90,30 @@ TEST(RequestFraming, RefusesWhatExceedsALimitAsSoonAsItIsKnown) {
   }
   // At the limit is within it.
   const std::string at_limit =
-      "POST / HTTP/1.1\r\nContent-Length: 100\r\n\r\n" + std::string(100, 'b');
+      "POST / HTTP/1.1\r\nHost: x\r\nContent-Length: 100\r\n\r\n" + std::string(100, 'b');
   EXPECT_EQ(byte_by_byte(at_limit).state, Framing::State::complete);
 }
 
 TEST(RequestFraming, ReportsExpectContinueOnlyForABody) {
   RequestFramer framer(small_limits());
   const std::string head =
-      "POST / HTTP/1.1\r\nexpect: 100-continue\r\nContent-Length: 4\r\n\r\n";
+      "POST / HTTP/1.1\r\nHost: x\r\nexpect: 100-continue\r\nContent-Length: 4\r\n\r\n";
   const Framing& f = framer.advance(head);
   EXPECT_EQ(f.state, Framing::State::incomplete);
   EXPECT_TRUE(f.expect_continue);
   EXPECT_EQ(head.substr(f.expect_at, 6), "expect");
   EXPECT_EQ(framer.advance(head + "body").state, Framing::State::complete);
   EXPECT_FALSE(RequestFramer(small_limits())
-                   .advance("GET / HTTP/1.1\r\nExpect: 100-continue\r\n\r\n")
+                   .advance("GET / HTTP/1.1\r\nHost: x\r\nExpect: 100-continue\r\n\r\n")
                    .expect_continue);
 }
 
 TEST(RequestFraming, ResetFramesTheNextRequest) {
   RequestFramer framer(small_limits());
-  EXPECT_EQ(framer.advance("GET /a HTTP/1.1\r\n\r\n").length, 19u);
+  EXPECT_EQ(framer.advance("GET /a HTTP/1.0\r\n\r\n").length, 19u);
   framer.reset();
-  EXPECT_EQ(framer.advance("GET /a HTTP/1.1\r").state, Framing::State::incomplete);
-  EXPECT_EQ(framer.advance("GET /a HTTP/1.1\r\n\r\n").state, Framing::State::complete);
+  EXPECT_EQ(framer.advance("GET /a HTTP/1.0\r").state, Framing::State::incomplete);
+  EXPECT_EQ(framer.advance("GET /a HTTP/1.0\r\n\r\n").state, Framing::State::complete);
 }
 
 }  // namespace

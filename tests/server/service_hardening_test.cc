@@ -117,6 +117,7 @@ double healthz_worst_ms(const Daemon& d) {
     if (!r || r->status != 200) return 1e9;
     worst = std::max(worst, ms);
   }
+  std::cout << "healthz: worst of 5 " << worst << " ms\n";
   return worst;
 }
 
@@ -231,6 +232,17 @@ TEST_F(HardeningTest, BodiesAreBoundedHoweverTheyAreFramed) {
     EXPECT_LT(r.ms, 1000.0) << length;
     EXPECT_NE(r.body.value("detail", "").find("Content-Length"), std::string::npos);
   }
+  // Chunked trailers of many short lines count together against the head limit (16 KiB).
+  {
+    const int fd = connect_to(d.port());
+    send_all(fd, "POST /v1/cases HTTP/1.1\r\nHost: x\r\nTransfer-Encoding: chunked\r\n\r\n2\r\n{}\r\n0\r\n");
+    std::string trailers;
+    for (int i = 0; i < 4000; ++i) trailers += "X-T: y\r\n";
+    send_all(fd, trailers);
+    const std::string text = read_until_closed(fd, milliseconds(3000));
+    ::close(fd);
+    EXPECT_EQ(text.substr(0, 12), "HTTP/1.1 431");
+  }
   // Both framings at once is request smuggling.
   const RawReply both = raw_request(
       d.port(),
@@ -301,9 +313,9 @@ TEST_F(HardeningTest, SeriesIsStreamedAndPaged) {
 // connections at once is accepted; stalled event-stream readers are dropped and do not
 // delay SIGTERM.
 TEST_F(HardeningTest, SlowClientsHoldNoThread) {
-  constexpr int kHttpThreads = 4;
+  constexpr int kHttpThreads = 8;
   Daemon d(db(), {"--http-threads", std::to_string(kHttpThreads), "--max-subscribers", "3",
-                  "--request-timeout-s", "3"});
+                  "--max-downloads", "2", "--request-timeout-s", "3"});
   std::vector<int> slow;
   for (int i = 0; i < 2 * kHttpThreads; ++i) {
     slow.push_back(connect_to(d.port()));
@@ -349,22 +361,65 @@ TEST_F(HardeningTest, SlowClientsHoldNoThread) {
   ASSERT_EQ(posted.status, 202);
   const std::string events = "GET /v1/cases/" + std::to_string(posted.body["id"].get<long>()) +
                              "/events HTTP/1.1\r\nHost: x\r\n\r\n";
-  std::vector<int> stalled;
-  for (int i = 0; i < 3; ++i) {
-    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-    const int small = 4096;
-    setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &small, sizeof small);
-    sockaddr_in address{};
-    address.sin_family = AF_INET;
-    address.sin_port = htons(static_cast<std::uint16_t>(d.port()));
-    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    ASSERT_EQ(::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
-    send_all(fd, events);
-    stalled.push_back(fd);
-  }
+  const auto open_stalled = [&] {
+    std::vector<int> fds;
+    for (int i = 0; i < 3; ++i) {
+      const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+      const int small = 4096;
+      setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &small, sizeof small);
+      sockaddr_in address{};
+      address.sin_family = AF_INET;
+      address.sin_port = htons(static_cast<std::uint16_t>(d.port()));
+      address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+      EXPECT_EQ(::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+      send_all(fd, events);
+      fds.push_back(fd);
+    }
+    return fds;
+  };
+  std::vector<int> stalled = open_stalled();
   EXPECT_LT(healthz_worst_ms(d), 100.0);
+  // Ten readers of a 50 MB series that never read: two are served (and stall), eight are
+  // told to come back; the threads for everything else stay free.
+  {
+    const Json long_series = {{"preset", "free-chain"},
+                              {"overrides", {{"members[0].elements", 2}, {"time.dt_s", 1e-4},
+                                             {"time.t_end_s", 20.0}}}};
+    const Reply big = post(c, "/v1/cases", long_series.dump());
+    ASSERT_EQ(big.status, 202);
+    const std::string big_path = "/v1/cases/" + std::to_string(big.body["id"].get<long>());
+    ASSERT_TRUE(wait_until([&] { return get(c, big_path).body["status"] == "succeeded"; },
+                           std::chrono::seconds(300)));
+    std::vector<int> readers;
+    for (int i = 0; i < 10; ++i) {
+      const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+      const int small = 4096;
+      setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &small, sizeof small);
+      sockaddr_in address{};
+      address.sin_family = AF_INET;
+      address.sin_port = htons(static_cast<std::uint16_t>(d.port()));
+      address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+      EXPECT_EQ(::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+      send_all(fd, "GET " + big_path + "/series?format=csv HTTP/1.1\r\nHost: x\r\n\r\n");
+      readers.push_back(fd);
+    }
+    std::this_thread::sleep_for(milliseconds(500));
+    int refused = 0;
+    for (const int fd : readers) {
+      char head[13] = {};
+      pollfd p{fd, POLLIN, 0};
+      if (::poll(&p, 1, 200) > 0 && ::recv(fd, head, 12, MSG_PEEK) == 12 &&
+          std::string(head) == "HTTP/1.1 503") {
+        ++refused;
+      }
+    }
+    EXPECT_EQ(refused, 8);
+    EXPECT_LT(healthz_worst_ms(d), 100.0);
+    for (const int fd : readers) ::close(fd);
+  }
   // A stream whose client takes nothing for the write stall (10 s) is dropped: the slots
-  // come back (a fourth stream is served) well before the case ends.
+  // come back well before the case ends.
+  const auto stall_start = steady_clock::now();
   const bool freed = wait_until(
       [&] {
         auto h = d.client();
@@ -373,10 +428,38 @@ TEST_F(HardeningTest, SlowClientsHoldNoThread) {
       },
       std::chrono::seconds(30));
   EXPECT_TRUE(freed);
+  std::cout << "stalled streams dropped " << ms_since(stall_start) << " ms after they opened\n";
+  // Three more stalled streams, and SIGTERM while they are open: the daemon does not wait.
+  for (const int fd : open_stalled()) stalled.push_back(fd);
+  std::this_thread::sleep_for(milliseconds(1000));
   const auto stop_start = steady_clock::now();
   EXPECT_EQ(d.stop(), 0);
-  EXPECT_LT(ms_since(stop_start), 5000.0);
+  const double stop_ms = ms_since(stop_start);
+  std::cout << "SIGTERM to exit with 3 stalled streams open: " << stop_ms << " ms\n";
+  EXPECT_LT(stop_ms, 5000.0);
   for (const int fd : stalled) ::close(fd);
+}
+
+// Item 3 (variation): more idle connections than --max-connections. The ones that waited
+// longest without a request make room, so a client that sends its request at once (a health
+// check) is still served.
+TEST_F(HardeningTest, AConnectionFloodEvictsTheLongestWaiting) {
+  Daemon d(db(), {"--max-connections", "50"});
+  std::vector<int> idle;
+  for (int i = 0; i < 200; ++i) idle.push_back(connect_to(d.port()));
+  std::this_thread::sleep_for(milliseconds(300));
+  EXPECT_LT(healthz_worst_ms(d), 100.0);
+  int evicted = 0;
+  for (const int fd : idle) {
+    char head[13] = {};
+    pollfd p{fd, POLLIN, 0};
+    if (::poll(&p, 1, 0) > 0 && ::recv(fd, head, 12, MSG_PEEK) == 12 &&
+        std::string(head) == "HTTP/1.1 503") {
+      ++evicted;
+    }
+    ::close(fd);
+  }
+  EXPECT_GE(evicted, 150);
 }
 
 // Item 4: a state that overflows fails; a large structure's DELETE lands inside its step and
@@ -443,6 +526,47 @@ TEST_F(HardeningTest, MalformedRequestsGetTheRightAnswer) {
       raw_request(d.port(), post_bytes(R"({"preset": "free-chain", "preset": "agard-ct3"})", auth));
   EXPECT_EQ(twice.status, 400);
   EXPECT_NE(rule_of(twice.body).find("the key preset is given twice"), std::string::npos);
+
+  // A multipart form is not a case (curl -F).
+  const std::string multipart =
+      "--b\r\nContent-Disposition: form-data; name=a\r\n\r\nb\r\n--b--\r\n";
+  const RawReply form = raw_request(
+      d.port(), "POST /v1/cases HTTP/1.1\r\nHost: x\r\n" + auth +
+                    "Content-Type: multipart/form-data; boundary=b\r\nContent-Length: " +
+                    std::to_string(multipart.size()) + "\r\n\r\n" + multipart);
+  EXPECT_EQ(form.status, 415);
+  EXPECT_EQ(form.body.value("type", ""), "/problems/unsupported-media-type");
+  // What RFC 9112 says to reject, so that no proxy in front reads a request otherwise: the
+  // answer is one 400 and the connection closes (the would-be second request never runs).
+  for (const std::string& smuggle :
+       {std::string("POST /v1/cases HTTP/1.1\r\nHost: x\r\nContent-Length : 38\r\n\r\n"),
+        std::string("POST /v1/cases HTTP/1.1\r\nHost: x\r\nX-A: b\r\n Content-Length: 38\r\n\r\n")}) {
+    const int fd = connect_to(d.port());
+    send_all(fd, smuggle + "GET /smuggled HTTP/1.1\r\nHost: x\r\n\r\n");
+    const std::string text = read_until_closed(fd, milliseconds(3000));
+    ::close(fd);
+    EXPECT_EQ(text.substr(0, 12), "HTTP/1.1 400") << smuggle;
+    EXPECT_NE(text.find("/problems/bad-header"), std::string::npos);
+    EXPECT_EQ(text.find("smuggled"), std::string::npos);
+    EXPECT_EQ(text.find("HTTP/1.1", 1), std::string::npos) << "a second response";
+  }
+  struct Line {
+    std::string request;
+    int status;
+  };
+  for (const Line& l : std::vector<Line>{
+           {"GET /v1/cases/" + std::string(20000, '1') + " HTTP/1.1\r\nHost: x\r\n\r\n", 414},
+           {"GET /healthz HTTP/1.1\r\n\r\n", 400},  // no Host
+           {"GET /healthz HTTP/2.0\r\nHost: x\r\n\r\n", 505},
+           {"GET /healthz\r\n\r\n", 400},
+           {"FOO /healthz HTTP/1.1\r\nHost: x\r\n\r\n", 501},
+           {"get /healthz HTTP/1.1\r\nHost: x\r\n\r\n", 501},
+           {"POST /v1/cases HTTP/1.1\r\nHost: x\r\nContent-Length: 10\r\n\r\n{\"a", 400}}) {
+    // (the last: the client half-closes with its body short of Content-Length)
+    const RawReply r = raw_request(d.port(), l.request);
+    EXPECT_EQ(r.status, l.status) << l.request.substr(0, 40);
+    EXPECT_LT(r.ms, 1000.0) << l.request.substr(0, 40);
+  }
 
   for (const char* method : {"PUT", "PATCH", "OPTIONS"}) {
     const RawReply r = raw_request(

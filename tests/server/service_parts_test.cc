@@ -60,7 +60,7 @@ TEST(ServiceConfig, DefaultsThenEnvironmentThenFlags) {
   EXPECT_EQ(defaults.port, 8080);
   EXPECT_EQ(defaults.db_path, "./var/aeroel.db");
   EXPECT_EQ(defaults.workers, 2);
-  EXPECT_EQ(defaults.http_threads, defaults.max_subscribers + 16);
+  EXPECT_EQ(defaults.http_threads, defaults.max_subscribers + defaults.max_downloads + 16);
 
   ServiceConfig c;
   EXPECT_FALSE(parse({"--workers", "3", "--listen=0.0.0.0:9000"},
