@@ -11,6 +11,7 @@
 #include <sys/socket.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <atomic>
 #include <fstream>
 #include <iostream>
@@ -292,8 +293,12 @@ TEST_F(HardeningTest, SeriesIsStreamedAndPaged) {
             << " bytes: daemon peak RSS " << before_kb << " -> " << after_kb << " kB\n";
   EXPECT_EQ(csv_rows, 200001u);
   EXPECT_GT(csv->body.size(), 20u << 20);
-  // Building the text whole would add at least its size; a batch is about 1 MB.
-  EXPECT_LT(after_kb - before_kb, 16 * 1024) << "peak " << before_kb << " -> " << after_kb << " kB";
+  // Building the text whole would add at least its size; a batch is about 1 MB. Under
+  // AddressSanitizer (scripts/sanitize.sh) freed memory stays in its quarantine, so the peak
+  // measures that instead and is not checked there.
+  if (!std::getenv("AEROEL_SANITIZED")) {
+    EXPECT_LT(after_kb - before_kb, 16 * 1024) << "peak " << before_kb << " -> " << after_kb << " kB";
+  }
 
   const Reply first = get(c, path + "/series?limit=1000");
   ASSERT_EQ(first.status, 200);
