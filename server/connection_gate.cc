@@ -38,7 +38,10 @@ void send_best_effort(int fd, const std::string& text) {
 ConnectionGate::ConnectionGate(GateSettings settings,
                                std::function<void(std::unique_ptr<Connection>)> ready,
                                std::function<void(int)> refused)
-    : settings_(settings), ready_(std::move(ready)), refused_(std::move(refused)) {
+    : settings_(settings),
+      ready_(std::move(ready)),
+      refused_(std::move(refused)),
+      read_limit_(settings.limits.max_head_bytes * 2 + settings.limits.max_body_bytes + kReadChunk) {
   epoll_fd_ = epoll_create1(EPOLL_CLOEXEC);
   wake_fd_ = eventfd(0, EFD_CLOEXEC | EFD_NONBLOCK);
   if (epoll_fd_ < 0 || wake_fd_ < 0) throw std::runtime_error("cannot create the connection gate");
@@ -202,7 +205,9 @@ void ConnectionGate::on_readable(int fd) {
     }
     if (n < 0) break;
     if (!c.draining) c.bytes.append(buffer, static_cast<std::size_t>(n));
-    if (static_cast<std::size_t>(n) < sizeof buffer) break;
+    // What one request may hold is enough to decide on it; the rest waits in the kernel
+    // (epoll reports it again), so a fast sender cannot make this buffer grow.
+    if (static_cast<std::size_t>(n) < sizeof buffer || c.bytes.size() > read_limit_) break;
   }
   if (c.draining || (ended && c.bytes.empty())) {
     if (ended) close_waiting(fd);

@@ -78,6 +78,7 @@ class ConnectionGate {
   const GateSettings settings_;
   const std::function<void(std::unique_ptr<Connection>)> ready_;
   const std::function<void(int)> refused_;
+  const std::size_t read_limit_;  // bytes buffered per connection before framing decides
   int epoll_fd_ = -1;
   int wake_fd_ = -1;
   std::thread thread_;

@@ -1,5 +1,6 @@
 #include "server/http_api.h"
 
+#include <atomic>
 #include <cctype>
 #include <charconv>
 #include <chrono>
@@ -257,19 +258,25 @@ void get_results(Service& s, const httplib::Request& req, httplib::Response& res
   res.set_content(*r->summary_json, kJsonType);
 }
 
-// A bulk response (a series, a file) holds a handler thread for as long as its client takes
-// to read it; at most max_downloads do at once, so that slow readers cannot take every
-// thread (the event streams have their own cap). False, with a 503, when none is free.
-bool take_download_slot(Service& s, httplib::Response& res) {
-  if (++s.metrics.downloads > s.config.max_downloads) {
-    --s.metrics.downloads;
+// A response that lasts as long as its client reads (an event stream, a series, a file)
+// holds a handler thread all that time; each kind has a cap below the thread count, so that
+// slow readers cannot take every thread. False, with a 503 saying `what`, when the cap is
+// reached; else the caller releases the slot when the response ends.
+bool take_slot(std::atomic<int>& in_use, int cap, httplib::Response& res, const char* type,
+               const std::string& what) {
+  if (++in_use > cap) {
+    --in_use;
     res.set_header("Retry-After", "5");
-    problem(res, 503, "too-many-downloads",
-            "this service sends at most " + std::to_string(s.config.max_downloads) +
-                " series or files at once");
+    problem(res, 503, type, "this service sends at most " + std::to_string(cap) + " " + what +
+                                " at once");
     return false;
   }
   return true;
+}
+
+bool take_download_slot(Service& s, httplib::Response& res) {
+  return take_slot(s.metrics.downloads, s.config.max_downloads, res, "too-many-downloads",
+                   "series or files");
 }
 
 // The stored CSV rows after `since`, header first, written as they are read in batches, so
@@ -510,12 +517,8 @@ void get_events(Service& s, const httplib::Request& req, httplib::Response& res)
       stream->last_step = *last;
     }
   }
-  if (++s.metrics.sse_subscribers > s.config.max_subscribers) {
-    --s.metrics.sse_subscribers;
-    res.set_header("Retry-After", "5");
-    problem(res, 503, "too-many-streams",
-            "this service serves at most " + std::to_string(s.config.max_subscribers) +
-                " event streams at once");
+  if (!take_slot(s.metrics.sse_subscribers, s.config.max_subscribers, res, "too-many-streams",
+                 "event streams")) {
     return;
   }
   res.set_header("Cache-Control", "no-cache");

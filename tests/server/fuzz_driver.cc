@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <random>
@@ -180,6 +181,9 @@ int main(int argc, char** argv) {
       return 0;
     }
     else cases.push_back(Json::parse(read_file(argv[i])));
+  }
+  if (const auto parent = std::filesystem::path(out_path).parent_path(); !parent.empty()) {
+    std::filesystem::create_directories(parent);
   }
   const std::vector<aeroel::api::PresetInfo> presets = aeroel::api::presets();
   for (const aeroel::api::PresetInfo& p : presets) {

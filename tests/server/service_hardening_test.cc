@@ -31,8 +31,13 @@ double ms_since(steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(steady_clock::now() - start).count();
 }
 
-int connect_to(int port) {
+// A connection to the daemon; with `receive_buffer`, one whose client-side buffer is that
+// small (set before connecting), so that a client that never reads stalls the server soon.
+int connect_to(int port, int receive_buffer = 0) {
   const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  if (receive_buffer > 0) {
+    setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &receive_buffer, sizeof receive_buffer);
+  }
   sockaddr_in address{};
   address.sin_family = AF_INET;
   address.sin_port = htons(static_cast<std::uint16_t>(port));
@@ -321,16 +326,23 @@ TEST_F(HardeningTest, SlowClientsHoldNoThread) {
   constexpr int kHttpThreads = 8;
   Daemon d(db(), {"--http-threads", std::to_string(kHttpThreads), "--max-subscribers", "3",
                   "--max-downloads", "2", "--request-timeout-s", "3"});
+  // Twice the HTTP threads of connections trickling their headers a byte at a time, as many
+  // again that sent one byte and stopped, and 40 that sent nothing.
+  constexpr int kTricklers = 2 * kHttpThreads;
   std::vector<int> slow;
-  for (int i = 0; i < 2 * kHttpThreads; ++i) {
+  for (int i = 0; i < kTricklers; ++i) {
     slow.push_back(connect_to(d.port()));
-    send_all(slow.back(), i % 2 ? "G" : "GET /healthz HTTP/1.1\r\nHo");
+    send_all(slow.back(), "GET /healthz HTTP/1.1\r\nHo");
   }
-  for (int i = 0; i < 40; ++i) slow.push_back(connect_to(d.port()));  // silent
+  for (int i = 0; i < kTricklers; ++i) {
+    slow.push_back(connect_to(d.port()));
+    send_all(slow.back(), "G");
+  }
+  for (int i = 0; i < 40; ++i) slow.push_back(connect_to(d.port()));
   std::atomic<bool> trickling{true};
   std::thread trickle([&] {
     while (trickling) {
-      for (int i = 0; i < 2 * kHttpThreads; i += 2) send_all(slow[i], "x");
+      for (int i = 0; i < kTricklers; ++i) send_all(slow[i], "x");
       std::this_thread::sleep_for(milliseconds(200));
     }
   });
@@ -369,14 +381,8 @@ TEST_F(HardeningTest, SlowClientsHoldNoThread) {
   const auto open_stalled = [&] {
     std::vector<int> fds;
     for (int i = 0; i < 3; ++i) {
-      const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-      const int small = 4096;
-      setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &small, sizeof small);
-      sockaddr_in address{};
-      address.sin_family = AF_INET;
-      address.sin_port = htons(static_cast<std::uint16_t>(d.port()));
-      address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-      EXPECT_EQ(::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+      const int fd = connect_to(d.port(), 4096);
+      EXPECT_GE(fd, 0);
       send_all(fd, events);
       fds.push_back(fd);
     }
@@ -397,14 +403,8 @@ TEST_F(HardeningTest, SlowClientsHoldNoThread) {
                            std::chrono::seconds(300)));
     std::vector<int> readers;
     for (int i = 0; i < 10; ++i) {
-      const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-      const int small = 4096;
-      setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &small, sizeof small);
-      sockaddr_in address{};
-      address.sin_family = AF_INET;
-      address.sin_port = htons(static_cast<std::uint16_t>(d.port()));
-      address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-      EXPECT_EQ(::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+      const int fd = connect_to(d.port(), 4096);
+      EXPECT_GE(fd, 0);
       send_all(fd, "GET " + big_path + "/series?format=csv HTTP/1.1\r\nHost: x\r\n\r\n");
       readers.push_back(fd);
     }
