@@ -92,7 +92,7 @@ class Mutator {
       case 9: {
         Json o = Json::object();
         for (std::size_t i = 0, n = below(4); i < n; ++i) {
-          o["k" + std::to_string(below(5))] = random_value(depth + 1);
+          o[std::string(1, static_cast<char>('k' + below(5)))] = random_value(depth + 1);
         }
         return o;
       }

@@ -602,7 +602,9 @@ TEST_F(HardeningTest, MetricsLabelsCannotBeInjected) {
   Daemon d(db());
   raw_request(d.port(), "X\"}\nevil 1 HTTP/1.1\r\nHost: x\r\n\r\n");
   for (int i = 0; i < 20; ++i) {
-    raw_request(d.port(), "M" + std::to_string(i) + " / HTTP/1.1\r\nHost: x\r\n\r\n");
+    std::string method = "M";  // (not "M" + ...: GCC 12 warns falsely of an overlap there)
+    method += std::to_string(i);
+    raw_request(d.port(), method + " / HTTP/1.1\r\nHost: x\r\n\r\n");
     raw_request(d.port(), "GET /v1/cases/1/x" + std::to_string(i) + " HTTP/1.1\r\nHost: x\r\n\r\n");
   }
   auto c = d.client();
