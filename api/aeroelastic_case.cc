@@ -13,7 +13,6 @@ namespace aeroel::api {
 
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 // "structure": the section of eq. (22) and its initial conditions. `with_u_star`: a flutter
 // search sets U* itself, so its structure has no u_star.

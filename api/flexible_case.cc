@@ -13,7 +13,6 @@ namespace aeroel::api {
 
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 // A dimensional input with two spellings: `key` in the case's system (in, lbm, s; psi for
 // stresses) and `si_key` in SI, each converted into the internal system by its factor. Both

@@ -4,6 +4,8 @@
 // notes sec. 1: chord 1, freestream density and speed of sound 1, time in c/a_inf.
 #pragma once
 
+#include <numbers>
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +19,7 @@ namespace aeroel::api {
 // Limits that keep one job within reason. A flow's work is its grid points times its
 // physical steps times the sub-iterations of each step (times the runs of a search).
 inline constexpr long kMaxGridPoints = 400000;
+inline constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 inline constexpr long kMaxFlowIterations = 200000;
 inline constexpr double kMaxFlowPointSubiterations = 1e10;
 inline constexpr long kMaxSubiterations = 50;

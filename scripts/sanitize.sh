@@ -14,14 +14,18 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
 prebuilt="$PWD/build/solver/libaeroel_solver.a"
+# A unity build (each target's sources compiled together): 4.6 minutes here instead of 7.5.
+# The solver is not built that way (--all), its files not being written for it.
+unity=ON
 if [[ "${1:-}" == "--all" ]]; then
   prebuilt=""
+  unity=OFF
 elif [[ ! -f "$prebuilt" ]]; then
   echo "sanitize.sh: $prebuilt is missing; run scripts/build.sh first (or use --all)" >&2
   exit 2
 fi
 flags="-O1 -g1 -DNDEBUG -DEIGEN_MALLOC_ALREADY_ALIGNED=1 -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
-cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Sanitize \
+cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_UNITY_BUILD=$unity \
       -DCMAKE_CXX_FLAGS_SANITIZE="$flags" \
       -DCMAKE_EXE_LINKER_FLAGS_SANITIZE="-fsanitize=address,undefined" \
       -DAEROEL_PREBUILT_SOLVER="$prebuilt" >/dev/null

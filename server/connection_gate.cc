@@ -21,7 +21,7 @@ using Clock = std::chrono::steady_clock;
 // A refused client is given this long to read the answer before its socket closes (closing
 // with unread input would reset the connection and could destroy the answer in flight).
 constexpr auto kDrainTime = std::chrono::seconds(2);
-constexpr auto kPollInterval = std::chrono::milliseconds(100);
+constexpr auto kDeadlineTick = std::chrono::milliseconds(100);  // deadlines are checked this often
 constexpr std::size_t kReadChunk = 16384;
 
 void send_best_effort(int fd, const std::string& text) {
@@ -131,7 +131,7 @@ void ConnectionGate::stop() {
 void ConnectionGate::run() {
   epoll_event events[64];
   for (;;) {
-    const int n = epoll_wait(epoll_fd_, events, 64, static_cast<int>(kPollInterval.count()));
+    const int n = epoll_wait(epoll_fd_, events, 64, static_cast<int>(kDeadlineTick.count()));
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (stopped_) return;
