@@ -1,6 +1,7 @@
 # The SQLite store: text and numbers, no solver, no JSON.
 add_library(aeroel_db
   database_lock.cc
+  job_status.cc
   migrations.cc
   store.cc
 )

@@ -42,6 +42,13 @@ CREATE TABLE files (
   PRIMARY KEY (case_id, name)
 ) WITHOUT ROWID;
 )sql",
+    // 2: the executor that took a case ('threads', 'slurm') and the scheduler's job id when
+    // it went to one; a queued case with a job id is held by the scheduler (pending).
+    R"sql(
+ALTER TABLE cases ADD COLUMN executor TEXT;
+ALTER TABLE cases ADD COLUMN job_id TEXT;
+CREATE INDEX cases_by_job ON cases (job_id) WHERE job_id IS NOT NULL;
+)sql",
 };
 
 }  // namespace

@@ -174,14 +174,20 @@ class WriteTransaction {
 
 constexpr const char* kCaseColumns =
     "id, name, kind, status, case_json, progress, created_ms, started_ms, finished_ms, error, "
-    "summary_json, series_header, attempts, cancel_requested";
+    "summary_json, series_header, attempts, cancel_requested, executor, job_id";
+
+// A case that has been claimed and not finished: running here, or held by a scheduler.
+constexpr const char* kTaken =
+    "(status = 'running' OR (status = 'queued' AND job_id IS NOT NULL))";
+
+std::string status_text(JobStatus s) { return std::string(name(s)); }
 
 CaseRecord read_case(const Statement& s) {
   CaseRecord r;
   r.id = s.integer(0);
   r.name = s.text(1);
   r.kind = s.text(2);
-  r.status = s.text(3);
+  r.status = parse_job_status(s.text(3)).value_or(JobStatus::Failed);
   r.case_json = s.text(4);
   r.progress = s.real(5);
   r.created_ms = s.integer(6);
@@ -192,6 +198,8 @@ CaseRecord read_case(const Statement& s) {
   r.series_header = s.optional_text(11);
   r.attempts = static_cast<int>(s.integer(12));
   r.cancel_requested = s.integer(13) != 0;
+  r.executor = s.optional_text(14);
+  r.job_id = s.optional_text(15);
   return r;
 }
 
@@ -228,10 +236,6 @@ std::int64_t now_ms() {
   return std::chrono::duration_cast<std::chrono::milliseconds>(
              std::chrono::system_clock::now().time_since_epoch())
       .count();
-}
-
-bool is_finished(const std::string& status) {
-  return status == "succeeded" || status == "failed" || status == "cancelled";
 }
 
 Store::Store(const std::filesystem::path& path) : path_(path), serial_(next_serial++) {
@@ -295,44 +299,48 @@ std::optional<CaseRecord> Store::get_case(std::int64_t id) {
   return read_case(s);
 }
 
-std::vector<CaseRecord> Store::list_cases(const std::optional<std::string>& status, int limit,
+std::vector<CaseRecord> Store::list_cases(const std::optional<JobStatus>& status, int limit,
                                           std::optional<std::int64_t> before_id) {
   Statement s(connection(), (std::string("SELECT ") + kCaseColumns +
                              " FROM cases WHERE (?1 IS NULL OR status = ?1)"
                              " AND (?2 IS NULL OR id < ?2) ORDER BY id DESC LIMIT ?3")
                                 .c_str());
-  s.bind(status).bind(before_id).bind(static_cast<std::int64_t>(limit));
+  s.bind(status ? std::optional<std::string>(status_text(*status)) : std::nullopt)
+      .bind(before_id)
+      .bind(static_cast<std::int64_t>(limit));
   std::vector<CaseRecord> list;
   while (s.step()) list.push_back(read_case(s));
   return list;
 }
 
-std::map<std::string, long> Store::count_by_status() {
-  std::map<std::string, long> counts;
-  for (const char* status : {"queued", "running", "succeeded", "failed", "cancelled"}) {
-    counts[status] = 0;
-  }
+std::map<JobStatus, long> Store::count_by_status() {
+  std::map<JobStatus, long> counts;
+  for (JobStatus status : kJobStatuses) counts[status] = 0;
   Statement s(connection(), "SELECT status, COUNT(*) FROM cases GROUP BY status");
-  while (s.step()) counts[s.text(0)] = static_cast<long>(s.integer(1));
+  while (s.step()) {
+    if (const auto status = parse_job_status(s.text(0))) {
+      counts[*status] = static_cast<long>(s.integer(1));
+    }
+  }
   return counts;
 }
 
-long Store::count_with_status(const std::string& status) {
+long Store::count_with_status(JobStatus status) {
   Statement s(connection(), "SELECT COUNT(*) FROM cases WHERE status = ?");
-  s.bind(status);
+  s.bind(status_text(status));
   return s.step() ? static_cast<long>(s.integer(0)) : 0;
 }
 
-std::optional<CaseRecord> Store::claim_next() {
+std::optional<CaseRecord> Store::claim_next(const std::string& executor) {
   sqlite3* db = connection();
   WriteTransaction tx(db);
   Statement s(db, (std::string("UPDATE cases SET status = 'running', started_ms = ?, "
-                               "progress = 0, attempts = attempts + 1 "
+                               "progress = 0, attempts = attempts + 1, executor = ? "
                                "WHERE id = (SELECT id FROM cases WHERE status = 'queued' "
-                               "ORDER BY id LIMIT 1) RETURNING ") +
+                               "AND job_id IS NULL ORDER BY id LIMIT 1) RETURNING ") +
                    kCaseColumns)
                       .c_str());
-  s.bind(now_ms());
+  s.bind(now_ms()).bind(executor);
   std::optional<CaseRecord> claimed;
   if (s.step()) claimed = read_case(s);
   s.run();
@@ -345,14 +353,16 @@ bool Store::cancel_queued(std::int64_t id) {
   sqlite3* db = connection();
   Statement s(db,
               "UPDATE cases SET status = 'cancelled', finished_ms = ?, cancel_requested = 1 "
-              "WHERE id = ? AND status = 'queued'");
+              "WHERE id = ? AND status = 'queued' AND job_id IS NULL");
   s.bind(now_ms()).bind(id).run();
   return sqlite3_changes(db) > 0;
 }
 
 bool Store::request_cancel(std::int64_t id) {
   sqlite3* db = connection();
-  Statement s(db, "UPDATE cases SET cancel_requested = 1 WHERE id = ? AND status = 'running'");
+  Statement s(db, (std::string("UPDATE cases SET cancel_requested = 1 WHERE id = ? AND ") +
+                   kTaken)
+                      .c_str());
   s.bind(id).run();
   return sqlite3_changes(db) > 0;
 }
@@ -369,47 +379,91 @@ void Store::requeue(std::int64_t id) {
   Statement(db, "DELETE FROM samples WHERE case_id = ?").bind(id).run();
   Statement(db, "DELETE FROM files WHERE case_id = ?").bind(id).run();
   Statement(db,
-            "UPDATE cases SET status = 'queued', progress = 0, started_ms = NULL, "
-            "series_header = NULL WHERE id = ? AND status = 'running'")
+            (std::string("UPDATE cases SET status = 'queued', progress = 0, started_ms = NULL, "
+                         "series_header = NULL, executor = NULL, job_id = NULL "
+                         "WHERE id = ? AND ") +
+             kTaken)
+                .c_str())
       .bind(id)
       .run();
   tx.commit();
 }
 
-int Store::requeue_running() {
+void Store::set_job(std::int64_t id, const std::string& job_id) {
+  Statement(connection(),
+            "UPDATE cases SET status = 'queued', job_id = ?, started_ms = NULL "
+            "WHERE id = ? AND status = 'running'")
+      .bind(job_id)
+      .bind(id)
+      .run();
+}
+
+void Store::mark_job_running(std::int64_t id) {
+  Statement(connection(),
+            "UPDATE cases SET status = 'running', started_ms = ? "
+            "WHERE id = ? AND status = 'queued' AND job_id IS NOT NULL")
+      .bind(now_ms())
+      .bind(id)
+      .run();
+}
+
+std::vector<CaseRecord> Store::unfinished_taken_by(const std::string& executor) {
+  Statement s(connection(), (std::string("SELECT ") + kCaseColumns + " FROM cases WHERE " +
+                             kTaken + " AND executor = ? ORDER BY id")
+                                .c_str());
+  s.bind(executor);
+  std::vector<CaseRecord> list;
+  while (s.step()) list.push_back(read_case(s));
+  return list;
+}
+
+int Store::requeue_running(const std::string& executor) {
   sqlite3* db = connection();
   WriteTransaction tx(db);
-  Statement(db,
-            "DELETE FROM samples WHERE case_id IN (SELECT id FROM cases WHERE status = "
-            "'running')")
+  // Taken by this executor (or by a program older than the executor column), held by no
+  // scheduler.
+  const std::string mine =
+      "SELECT id FROM cases WHERE status = 'running' AND job_id IS NULL AND "
+      "(executor IS NULL OR executor = ?)";
+  Statement(db, ("DELETE FROM samples WHERE case_id IN (" + mine + ")").c_str())
+      .bind(executor)
       .run();
-  Statement(db,
-            "DELETE FROM files WHERE case_id IN (SELECT id FROM cases WHERE status = "
-            "'running')")
+  Statement(db, ("DELETE FROM files WHERE case_id IN (" + mine + ")").c_str())
+      .bind(executor)
       .run();
   // A case whose cancellation was asked for before the crash ends cancelled, not re-run.
-  Statement(db,
-            "UPDATE cases SET status = 'cancelled', finished_ms = ? "
-            "WHERE status = 'running' AND cancel_requested = 1")
+  Statement(db, ("UPDATE cases SET status = 'cancelled', finished_ms = ? WHERE "
+                 "cancel_requested = 1 AND id IN (" + mine + ")")
+                    .c_str())
       .bind(now_ms())
+      .bind(executor)
       .run();
-  Statement(db,
-            "UPDATE cases SET status = 'queued', progress = 0, started_ms = NULL, "
-            "series_header = NULL WHERE status = 'running'")
+  Statement(db, ("UPDATE cases SET status = 'queued', progress = 0, started_ms = NULL, "
+                 "series_header = NULL, executor = NULL WHERE id IN (" + mine + ")")
+                    .c_str())
+      .bind(executor)
       .run();
   const int requeued = sqlite3_changes(db);
   tx.commit();
   return requeued;
 }
 
-void Store::finish_case(std::int64_t id, const std::string& status,
+void Store::finish_case(std::int64_t id, JobStatus status,
                         const std::optional<std::string>& summary_json,
                         const std::optional<std::string>& error) {
   Statement s(connection(),
-              "UPDATE cases SET status = ?, finished_ms = ?, summary_json = ?, error = ?, "
-              "progress = CASE WHEN ? = 'succeeded' THEN 1 ELSE progress END "
-              "WHERE id = ? AND status = 'running'");
-  s.bind(status).bind(now_ms()).bind(summary_json).bind(error).bind(status).bind(id).run();
+              (std::string("UPDATE cases SET status = ?, finished_ms = ?, summary_json = ?, "
+                           "error = ?, progress = CASE WHEN ? = 'succeeded' THEN 1 ELSE "
+                           "progress END WHERE id = ? AND ") +
+               kTaken)
+                  .c_str());
+  s.bind(status_text(status))
+      .bind(now_ms())
+      .bind(summary_json)
+      .bind(error)
+      .bind(status_text(status))
+      .bind(id)
+      .run();
 }
 
 bool Store::purge(std::int64_t id) {

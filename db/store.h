@@ -6,9 +6,10 @@
 // IMMEDIATE), so busy_timeout applies; a deferred BEGIN that reads and then writes would get
 // SQLITE_BUSY at once.
 //
-// A case goes queued -> running -> succeeded | failed | cancelled; claim_next() moves the
-// oldest queued case to running in one statement, so two workers never take the same case.
-// requeue_running() at start-up puts back what a crash left running, without its samples.
+// A case goes queued -> running -> succeeded | failed | cancelled (job_status.h);
+// claim_next() moves the oldest queued case to running in one statement, so two executors
+// never take the same case. A case handed to a scheduler (Slurm) records its job id and is
+// queued again while the job is pending: a queued case with a job id is not claimable.
 #pragma once
 
 #include <atomic>
@@ -21,6 +22,8 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "db/job_status.h"
 
 struct sqlite3;
 
@@ -41,7 +44,7 @@ struct CaseRecord {
   std::int64_t id = 0;
   std::string name;
   std::string kind;
-  std::string status;
+  JobStatus status = JobStatus::Queued;
   std::string case_json;
   double progress = 0.0;  // 0..1
   std::int64_t created_ms = 0;
@@ -52,6 +55,8 @@ struct CaseRecord {
   std::optional<std::string> series_header;
   int attempts = 0;  // times a worker took it
   bool cancel_requested = false;
+  std::optional<std::string> executor;  // who took it: "threads", "slurm"; none while queued
+  std::optional<std::string> job_id;    // the scheduler's, once submitted
 };
 
 struct SampleRow {
@@ -69,8 +74,6 @@ struct FileRecord {
 // Milliseconds since the Unix epoch, now.
 std::int64_t now_ms();
 
-bool is_finished(const std::string& status);
-
 class Store {
  public:
   // Opens (creating it and its directory if needed) and migrates. Throws StoreError.
@@ -86,24 +89,36 @@ class Store {
   CaseRecord insert_case(const NewCase& c);
   std::optional<CaseRecord> get_case(std::int64_t id);
   // Newest first; ids below `before_id` when given.
-  std::vector<CaseRecord> list_cases(const std::optional<std::string>& status, int limit,
+  std::vector<CaseRecord> list_cases(const std::optional<JobStatus>& status, int limit,
                                      std::optional<std::int64_t> before_id);
-  std::map<std::string, long> count_by_status();
-  long count_with_status(const std::string& status);
+  std::map<JobStatus, long> count_by_status();
+  long count_with_status(JobStatus status);
 
-  // The oldest queued case, now running; nullopt when none is queued.
-  std::optional<CaseRecord> claim_next();
-  // queued -> cancelled; false if the case was not queued.
+  // The oldest claimable queued case, now running and taken by `executor`; nullopt when
+  // none is queued.
+  std::optional<CaseRecord> claim_next(const std::string& executor);
+  // queued (and not yet with a scheduler) -> cancelled; false otherwise.
   bool cancel_queued(std::int64_t id);
-  // Marks a running case for cancellation; false if it was not running.
+  // Marks a running case, or one pending with a scheduler, for cancellation; false if it is
+  // neither.
   bool request_cancel(std::int64_t id);
   bool cancel_requested(std::int64_t id);
-  // running -> queued, its samples and files removed (shutdown, crash recovery).
+  // running (or pending with a scheduler) -> queued and claimable, its samples, files and
+  // job id removed (shutdown, a submission that failed, crash recovery).
   void requeue(std::int64_t id);
-  // Every running case back to queued; the number re-queued. For start-up only.
-  int requeue_running();
-  // running -> a finished status, with the summary (JSON text) and the error, if any.
-  void finish_case(std::int64_t id, const std::string& status,
+  // Every running case taken by `executor` that no scheduler holds back to queued (those
+  // whose cancellation was asked for end cancelled); the number re-queued. For start-up,
+  // when the cases ran in the process that died.
+  int requeue_running(const std::string& executor);
+  // A claimed case went to a scheduler as `job_id`: queued again, pending there.
+  void set_job(std::int64_t id, const std::string& job_id);
+  // The scheduler started the job: queued -> running.
+  void mark_job_running(std::int64_t id);
+  // Cases a scheduler holds or may hold: unfinished with a job id, or running without one.
+  std::vector<CaseRecord> unfinished_taken_by(const std::string& executor);
+  // running (or pending with a scheduler) -> a finished status, with the summary (JSON
+  // text) and the error, if any.
+  void finish_case(std::int64_t id, JobStatus status,
                    const std::optional<std::string>& summary_json,
                    const std::optional<std::string>& error);
   // Deletes a finished case, its samples and files; false if it is not finished or absent.

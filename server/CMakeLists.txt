@@ -29,16 +29,25 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${AEROEL_ASSETS})
 configure_file(web_assets.cc.in ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cc @ONLY)
 
 add_library(aeroel_service
-  case_workers.cc
+  case_service.cc
   connection_gate.cc
+  dispatcher.cc
   event_hub.cc
+  executor.cc
+  executors.cc
   http_api.cc
   http_server.cc
   metrics.cc
   problem.cc
   request_framing.cc
+  series_follower.cc
   series_rows.cc
   service_config.cc
+  slurm_commands.cc
+  slurm_executor.cc
+  store_sink.cc
+  subprocess.cc
+  threads_executor.cc
   ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cc
 )
 target_link_libraries(aeroel_service PUBLIC aeroel_cli aeroel_db PkgConfig::HTTPLIB)

@@ -1,6 +1,7 @@
-// aeroeld: the aeroel service. Opens the store (re-queueing what a crash left running),
-// starts the workers and serves the API until SIGTERM or SIGINT; then it stops accepting,
-// puts the running cases back to queued, closes the database and exits 0.
+// aeroeld: the aeroel service. Opens the store, opens the executor (which settles what an
+// earlier process left: cases that died with it are queued again, Slurm jobs are followed
+// again), starts the dispatcher and serves the API until SIGTERM or SIGINT; then it stops
+// accepting, stops the dispatcher and the executor, closes the database and exits 0.
 #include <pthread.h>
 #include <signal.h>
 
@@ -16,7 +17,9 @@
 
 #include "db/database_lock.h"
 #include "db/store.h"
-#include "server/case_workers.h"
+#include "server/case_service.h"
+#include "server/dispatcher.h"
+#include "server/executors.h"
 #include "server/event_hub.h"
 #include "server/http_api.h"
 #include "server/http_server.h"
@@ -78,14 +81,13 @@ int main(int argc, char** argv) {
     }
     std::cerr << "aeroeld: database " << config.db_path << ": integrity check ok (" << check_ms
               << " ms)\n";
-    const int requeued = store.requeue_running();
-    if (requeued > 0) {
-      std::cerr << "aeroeld: re-queued " << requeued
-                << " case(s) left running by an earlier process\n";
-    }
     EventHub hub;
     Metrics metrics;
-    CaseWorkers workers(store, hub, metrics, config.workers);
+    ExecutorContext context{store, hub, metrics};
+    const std::unique_ptr<Executor> executor = make_executor(config, context);
+    Dispatcher dispatcher(store, hub, *executor);
+    context.room_freed = [&dispatcher] { dispatcher.wake(); };
+    CaseService cases(config, store, hub, *executor, dispatcher);
 
     HttpSettings http;
     http.gate.limits.max_body_bytes = config.max_body_bytes;
@@ -94,7 +96,7 @@ int main(int argc, char** argv) {
     http.handler_threads = config.http_threads;
     HttpServer server(http);
     server.on_refused = [&metrics](int status) { metrics.count_request("", "(refused)", status); };
-    Service service{config, store, hub, metrics, workers};
+    Service service{config, store, hub, metrics, cases, *executor};
     install_api(server, service);
 
     const int port = server.bind(config.host, config.port);
@@ -104,7 +106,8 @@ int main(int argc, char** argv) {
                 << "\n";
       return 1;
     }
-    workers.start();
+    executor->open();
+    dispatcher.start();
 
     std::thread signal_thread([&] {
       int signal = 0;
@@ -117,12 +120,15 @@ int main(int argc, char** argv) {
     });
 
     std::cout << "aeroeld listening on http://" << config.host << ":" << port << "/ (database "
-              << config.db_path << ", " << config.workers << " workers)" << std::endl;
+              << config.db_path << ", executor " << executor->kind() << ", "
+              << executor->capacity()
+              << (executor->kind() == "threads" ? " workers)" : " jobs at once)") << std::endl;
     server.serve();
     // Ended by itself (not by a signal): wake the signal thread so it can be joined.
     if (!hub.stopping()) pthread_kill(signal_thread.native_handle(), SIGTERM);
 
-    workers.stop();
+    dispatcher.stop();
+    executor->stop();
     signal_thread.join();
     std::cerr << "aeroeld: stopped; database closed\n";
   } catch (const std::exception& e) {

@@ -27,6 +27,7 @@ struct RunArguments {
   std::optional<std::string> out_dir;
   std::vector<std::string> assignments;  // --set path=value, in order
   int jobs = 1;                          // --jobs N: threads for a case of independent runs
+  bool series_steps = false;             // --series-steps
 };
 
 int print_errors(std::ostream& err, const api::Errors& errors) {
@@ -80,6 +81,8 @@ std::optional<std::string> parse_run_arguments(const std::vector<std::string>& a
         }
         run.jobs = static_cast<int>(n);
       }
+    } else if (a == "--series-steps") {
+      run.series_steps = true;
     } else if (a.size() > 1 && a[0] == '-') {
       return "unknown option " + a;
     } else if (run.case_path) {
@@ -121,6 +124,7 @@ int command_run(const std::vector<std::string>& args, RunContext& context) {
   const api::Result<api::Case> c = load_case(run);
   if (!c.ok()) return print_errors(context.err, c.errors());
   context.jobs = run.jobs;
+  context.series_steps = run.series_steps;
   return run_case(c.value(), output_dir(run, c.value()), context);
 }
 
@@ -194,7 +198,9 @@ std::string usage() {
          "                      validate and run a case; DIR (default out/<name>) receives\n"
          "                      case.json, series.csv, summary.json and, for a flow case,\n"
          "                      surface.csv, grid.vts and flow.vts; --jobs N runs the\n"
-         "                      independent points of a flutter_boundary on N threads\n"
+         "                      independent points of a flutter_boundary on N threads;\n"
+         "                      --series-steps starts each series.csv row with its output\n"
+         "                      step (for aeroeld's Slurm executor, which follows the file)\n"
          "  validate CASE.json  check a case and list every violated rule\n"
          "  grid CASE.json [--out DIR] [--set ...], grid --preset NAME ...\n"
          "                      write the O-grid of a flow case as DIR/grid.vts\n"

@@ -44,8 +44,6 @@ constexpr int kDefaultSeriesPage = 5000;
 constexpr int kMaxSeriesPage = 20000;
 constexpr const char* kRetryAfterQueueFull_s = "30";
 
-const char* const kStatuses[] = {"queued", "running", "succeeded", "failed", "cancelled"};
-
 // ---------------------------------------------------------------------------------------
 // Responses
 
@@ -76,12 +74,16 @@ Json optional_time(const std::optional<std::int64_t>& ms) {
 
 std::string case_path(std::int64_t id) { return "/v1/cases/" + std::to_string(id); }
 
-Json case_resource(const db::CaseRecord& r) {
+std::string status_name(db::JobStatus status) { return std::string(db::name(status)); }
+
+// The case as the API shows it. `executor` is the daemon's, shown for a case no executor
+// has taken yet.
+Json case_resource(const db::CaseRecord& r, const std::string& executor) {
   Json c = Json::object();
   c["id"] = r.id;
   c["name"] = r.name;
   c["kind"] = r.kind;
-  c["status"] = r.status;
+  c["status"] = status_name(r.status);
   c["progress"] = r.progress;
   c["created"] = rfc3339(r.created_ms);
   c["started"] = optional_time(r.started_ms);
@@ -89,6 +91,10 @@ Json case_resource(const db::CaseRecord& r) {
   c["error"] = r.error ? Json(*r.error) : Json(nullptr);
   c["attempts"] = r.attempts;
   c["cancel_requested"] = r.cancel_requested;
+  c["executor"] = Json{{"kind", r.executor.value_or(executor)}};
+  if (r.executor.value_or(executor) != "threads") {
+    c["executor"]["job_id"] = r.job_id ? Json(*r.job_id) : Json(nullptr);
+  }
   const std::string self = case_path(r.id);
   c["links"] = Json{{"self", self},
                     {"results", self + "/results"},
@@ -96,6 +102,10 @@ Json case_resource(const db::CaseRecord& r) {
                     {"events", self + "/events"},
                     {"files", self + "/files"}};
   return c;
+}
+
+Json resource(const Service& s, const db::CaseRecord& r) {
+  return case_resource(r, s.executor.kind());
 }
 
 std::optional<std::int64_t> parse_id(const std::string& text) {
@@ -164,35 +174,23 @@ void post_case(Service& s, const std::string& text, httplib::Response& res) {
     problem(res, 422, "invalid-case", "the case breaks these rules", c.errors());
     return;
   }
-  const api::CaseWork size = c.value().work();
-  api::Errors limits;
-  if (size.steps > s.config.max_steps) {
-    limits.push_back({size.steps_path, size.steps_value,
-                      "gives " + std::to_string(size.steps) + " time steps; this service " +
-                          "allows at most " + std::to_string(s.config.max_steps)});
+  const Submission submitted = s.cases.submit(c.value());
+  switch (submitted.outcome) {
+    case Submission::Outcome::OverLimit:
+      problem(res, 422, "over-limit", "the case is larger than this service accepts",
+              submitted.errors);
+      return;
+    case Submission::Outcome::QueueFull:
+      res.set_header("Retry-After", kRetryAfterQueueFull_s);
+      problem(res, 503, "queue-full",
+              "the queue holds " + std::to_string(s.config.max_queue) +
+                  " cases, its limit; retry later");
+      return;
+    case Submission::Outcome::Accepted:
+      break;
   }
-  if (size.points > s.config.max_points) {
-    limits.push_back({size.points_path, nullptr,
-                      "gives " + std::to_string(size.points) + " points; this service " +
-                          "allows at most " + std::to_string(s.config.max_points)});
-  }
-  if (!limits.empty()) {
-    problem(res, 422, "over-limit", "the case is larger than this service accepts", limits);
-    return;
-  }
-  if (s.store.count_with_status("queued") >= s.config.max_queue) {
-    res.set_header("Retry-After", kRetryAfterQueueFull_s);
-    problem(res, 503, "queue-full",
-            "the queue holds " + std::to_string(s.config.max_queue) +
-                " cases, its limit; retry later");
-    return;
-  }
-  const db::CaseRecord record = s.store.insert_case(
-      {c.value().name(), std::string(c.value().kind()), c.value().filled().dump()});
-  s.workers.wake();
-  s.hub.publish();
-  res.set_header("Location", case_path(record.id));
-  reply_json(res, 202, case_resource(record));
+  res.set_header("Location", case_path(submitted.record.id));
+  reply_json(res, 202, resource(s, submitted.record));
 }
 
 // ---------------------------------------------------------------------------------------
@@ -200,13 +198,12 @@ void post_case(Service& s, const std::string& text, httplib::Response& res) {
 
 void list_cases(Service& s, const httplib::Request& req, httplib::Response& res) {
   api::Errors errors;
-  std::optional<std::string> status;
+  std::optional<db::JobStatus> status;
   if (req.has_param("status") && !req.get_param_value("status").empty()) {
-    status = req.get_param_value("status");
-    bool known = false;
-    for (const char* k : kStatuses) known = known || *status == k;
-    if (!known) {
-      errors.push_back({"status", *status,
+    const std::string text = req.get_param_value("status");
+    status = db::parse_job_status(text);
+    if (!status) {
+      errors.push_back({"status", text,
                         "must be one of queued, running, succeeded, failed, cancelled"});
     }
   }
@@ -232,7 +229,7 @@ void list_cases(Service& s, const httplib::Request& req, httplib::Response& res)
   }
   const std::vector<db::CaseRecord> records = s.store.list_cases(status, limit, before);
   Json list = Json::array();
-  for (const db::CaseRecord& r : records) list.push_back(case_resource(r));
+  for (const db::CaseRecord& r : records) list.push_back(resource(s, r));
   Json body = Json::object();
   body["cases"] = std::move(list);
   body["next_cursor"] = static_cast<int>(records.size()) == limit
@@ -246,11 +243,12 @@ void get_results(Service& s, const httplib::Request& req, httplib::Response& res
   if (!r) return;
   if (!db::is_finished(r->status)) {
     problem(res, 409, "not-finished",
-            "case " + std::to_string(r->id) + " is " + r->status + "; results come when it ends");
+            "case " + std::to_string(r->id) + " is " + status_name(r->status) +
+                "; results come when it ends");
     return;
   }
   if (!r->summary_json) {
-    problem(res, 409, "no-results", "case " + std::to_string(r->id) + " was " + r->status +
+    problem(res, 409, "no-results", "case " + std::to_string(r->id) + " was " + status_name(r->status) +
                                         " before it ran; it has no results");
     return;
   }
@@ -361,7 +359,7 @@ void get_series(Service& s, const httplib::Request& req, httplib::Response& res)
   Json columns_json = Json::array();
   for (const std::string& c : page->columns) columns_json.push_back(c);
   const std::string opening = "{\"id\":" + std::to_string(r->id) +
-                              ",\"status\":" + Json(r->status).dump() +
+                              ",\"status\":" + Json(status_name(r->status)).dump() +
                               ",\"columns\":" + columns_json.dump() + ",\"samples\":[";
   // The page is written a batch of rows at a time, as the CSV is; one row beyond the page
   // is read to know whether another page follows.
@@ -438,28 +436,34 @@ void delete_case(Service& s, const httplib::Request& req, httplib::Response& res
   auto r = find_case(s, req, res);
   if (!r) return;
   if (req.has_param("purge") && req.get_param_value("purge") == "true") {
-    if (!db::is_finished(r->status)) {
-      problem(res, 409, "not-finished",
-              "case " + std::to_string(r->id) + " is " + r->status + "; cancel it, then purge");
-      return;
+    const Purge purged = s.cases.purge(r->id);
+    switch (purged.outcome) {
+      case Purge::Outcome::NotFound:
+        problem(res, 404, "unknown-case", "no case with id " + std::to_string(r->id));
+        return;
+      case Purge::Outcome::NotFinished:
+        problem(res, 409, "not-finished",
+                "case " + std::to_string(r->id) + " is " + status_name(purged.record.status) +
+                    "; cancel it, then purge");
+        return;
+      case Purge::Outcome::Purged:
+        res.status = 204;
+        return;
     }
-    s.store.purge(r->id);
-    s.hub.publish();
-    res.status = 204;
-    return;
   }
-  if (r->status == "queued" && s.store.cancel_queued(r->id)) {
-    s.hub.publish();
-    reply_json(res, 200, case_resource(*s.store.get_case(r->id)));
-    return;
+  const Cancellation cancelled = s.cases.cancel(r->id);
+  switch (cancelled.outcome) {
+    case Cancellation::Outcome::NotFound:
+      problem(res, 404, "unknown-case", "no case with id " + std::to_string(r->id));
+      return;
+    case Cancellation::Outcome::Requested:
+      reply_json(res, 202, resource(s, cancelled.record));
+      return;
+    case Cancellation::Outcome::Cancelled:
+    case Cancellation::Outcome::Unchanged:
+      reply_json(res, 200, resource(s, cancelled.record));
+      return;
   }
-  if (s.store.request_cancel(r->id)) {
-    s.workers.cancel(r->id);
-    reply_json(res, 202, case_resource(*s.store.get_case(r->id)));
-    return;
-  }
-  // Finished already (or it just finished): cancelling again changes nothing.
-  reply_json(res, 200, case_resource(*s.store.get_case(r->id)));
 }
 
 // ---------------------------------------------------------------------------------------
@@ -468,7 +472,7 @@ void delete_case(Service& s, const httplib::Request& req, httplib::Response& res
 struct Stream {
   std::int64_t id = 0;
   std::int64_t last_step = -1;  // samples up to here were sent
-  std::string status;           // last status sent
+  std::optional<db::JobStatus> status;  // last status sent
   std::vector<std::string> columns;
   std::chrono::steady_clock::time_point last_write;
 };
@@ -489,7 +493,7 @@ bool next_events(Service& s, Stream& st, std::string& out) {
   }
   if (r->status != st.status) {
     st.status = r->status;
-    out += sse("status", case_resource(*r));
+    out += sse("status", resource(s, *r));
   }
   if (st.columns.empty() && r->series_header) st.columns = csv_columns(*r->series_header);
   const std::vector<db::SampleRow> rows = s.store.samples(st.id, st.last_step, kStreamBatch);
@@ -499,7 +503,7 @@ bool next_events(Service& s, Stream& st, std::string& out) {
   }
   if (db::is_finished(r->status) && static_cast<int>(rows.size()) < kStreamBatch) {
     out += sse("done", Json{{"id", r->id},
-                            {"status", r->status},
+                            {"status", status_name(r->status)},
                             {"samples", s.store.sample_count(r->id)},
                             {"error", r->error ? Json(*r->error) : Json(nullptr)}});
     return true;
@@ -668,19 +672,24 @@ void install_api(httplib::Server& server, Service& s) {
   server.Get("/readyz", [&s](const httplib::Request&, httplib::Response& res) {
     const db::Store::Probe probe =
         s.store.probe(static_cast<std::uint64_t>(s.config.min_free_mb) << 20);
-    const int alive = s.workers.alive();
-    const bool ready = probe.ok() && alive == s.workers.count();
+    const ExecutorReadiness executor = s.executor.readiness();
+    const bool ready = probe.ok() && executor.ready;
     Json body{{"status", ready ? "ready" : "not ready"},
               {"database_readable", probe.read_error.empty()},
               {"database_writable", probe.write_error.empty()},
-              {"workers_alive", alive},
-              {"workers", s.workers.count()}};
+              {"executor", s.executor.kind()}};
+    body.update(executor.details);
     if (!probe.read_error.empty()) body["database_read_error"] = probe.read_error;
     if (!probe.write_error.empty()) body["database_write_error"] = probe.write_error;
     reply_json(res, ready ? 200 : 503, body);
   });
   server.Get("/metrics", [&s](const httplib::Request&, httplib::Response& res) {
-    StoreGauges g{s.store.count_by_status(), s.workers.busy(), s.workers.count()};
+    StoreGauges g;
+    for (const auto& [status, count] : s.store.count_by_status()) {
+      g.cases_by_status[status_name(status)] = count;
+    }
+    g.busy_workers = s.executor.in_flight();
+    g.workers = s.executor.capacity();
     res.set_content(s.metrics.render(g), "text/plain; version=0.0.4; charset=utf-8");
   });
 
@@ -728,7 +737,7 @@ void install_api(httplib::Server& server, Service& s) {
     list_cases(s, req, res);
   });
   server.Get(R"(/v1/cases/([^/]+))", [&s](const httplib::Request& req, httplib::Response& res) {
-    if (const auto r = find_case(s, req, res)) reply_json(res, 200, case_resource(*r));
+    if (const auto r = find_case(s, req, res)) reply_json(res, 200, resource(s, *r));
   });
   server.Delete(R"(/v1/cases/([^/]+))",
                 [&s](const httplib::Request& req, httplib::Response& res) {

@@ -1,11 +1,11 @@
 // The REST API of aeroeld (docs/service.md, api/openapi.json): routes on an httplib::Server.
-// Handlers only read and write the store and wake the workers; no case runs on an HTTP
-// thread. Every error is application/problem+json: type, title, status, detail, and for a
+// Handlers translate requests to the case service (case_service.h) and the store; no case
+// runs on an HTTP thread. Every error is application/problem+json: type, title, status, detail, and for a
 // rejected case `errors: [{path, value, rule}]`, every violated rule.
 #pragma once
 
 #include "db/store.h"
-#include "server/case_workers.h"
+#include "server/case_service.h"
 #include "server/event_hub.h"
 #include "server/metrics.h"
 #include "server/service_config.h"
@@ -21,7 +21,8 @@ struct Service {
   db::Store& store;
   EventHub& hub;
   Metrics& metrics;
-  CaseWorkers& workers;
+  CaseService& cases;
+  Executor& executor;
 };
 
 // Installs the routes, the token check, the error and exception handlers, the request

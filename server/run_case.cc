@@ -28,9 +28,11 @@ class DirectorySink : public RunSink {
     std::filesystem::remove(dir_ / "summary.json");
     write_file_atomically(dir_ / "case.json", api::pretty_json(filled));
     series_.emplace(dir_ / "series.csv");
-    series_->append(header);
+    series_->append(context_.series_steps ? "step," + header : header);
   }
-  void sample(long, double, const std::string& row) override { series_->append(row); }
+  void sample(long step, double, const std::string& row) override {
+    series_->append(context_.series_steps ? std::to_string(step) + "," + row : row);
+  }
   void file(const std::string& name, const std::string&, const std::string& content) override {
     write_file_atomically(dir_ / name, content);
     files_.push_back(name);

@@ -25,6 +25,9 @@ struct RunContext {
   bool err_is_terminal = false;
   std::function<bool()> stop_requested;  // polled after every step
   int jobs = 1;                          // threads a case of independent runs may use
+  // series.csv rows begin with their output step ("step," in the header): what a daemon
+  // following the file needs to store the rows as its own runs store them.
+  bool series_steps = false;
 };
 
 // Throws std::runtime_error (or std::filesystem::filesystem_error) when the directory

@@ -3,6 +3,8 @@
 #include <charconv>
 #include <fstream>
 
+#include "server/executors.h"
+
 namespace aeroel::server {
 
 namespace {
@@ -104,6 +106,59 @@ const std::vector<Option>& options() {
          c.web_dir = v;
          return std::nullopt;
        }},
+      {"--executor", "AEROELD_EXECUTOR",
+       "who runs the cases: threads (worker threads here, the default) or slurm (one batch "
+       "job per case; docs/cluster.md)",
+       [](ServiceConfig& c, const std::string& v) -> std::optional<std::string> {
+         std::string known;
+         for (const std::string& name : executor_names()) {
+           if (v == name) {
+             c.executor = v;
+             return std::nullopt;
+           }
+           known += (known.empty() ? "" : ", ") + name;
+         }
+         return "must be one of " + known;
+       }},
+      {"--slurm-workdir", "AEROELD_SLURM_WORKDIR",
+       "slurm: a directory the compute nodes share; each case runs in DIR/case-ID",
+       [](ServiceConfig& c, const std::string& v) -> std::optional<std::string> {
+         if (v.empty()) return "must not be empty";
+         c.slurm_workdir = v;
+         return std::nullopt;
+       }},
+      {"--slurm-partition", "AEROELD_SLURM_PARTITION",
+       "slurm: the partition (default: the cluster's)",
+       [](ServiceConfig& c, const std::string& v) -> std::optional<std::string> {
+         c.slurm_partition = v;
+         return std::nullopt;
+       }},
+      {"--slurm-time-limit", "AEROELD_SLURM_TIME_LIMIT",
+       "slurm: each job's time limit, as sbatch --time takes it (minutes, or H:MM:SS); "
+       "a job past it ends failed with TIMEOUT",
+       [](ServiceConfig& c, const std::string& v) -> std::optional<std::string> {
+         c.slurm_time_limit = v;
+         return std::nullopt;
+       }},
+      {"--slurm-max-jobs", "AEROELD_SLURM_MAX_JOBS",
+       "slurm: jobs pending or running at once (default 8); the rest wait in the queue",
+       [](ServiceConfig& c, const std::string& v) { return parse_int(v, 1, c.slurm_max_jobs); }},
+      {"--slurm-sbatch-arg", "AEROELD_SLURM_SBATCH_ARG",
+       "slurm: one more sbatch argument, passed through (repeat the flag for several)",
+       [](ServiceConfig& c, const std::string& v) -> std::optional<std::string> {
+         c.slurm_sbatch_args.push_back(v);
+         return std::nullopt;
+       }},
+      {"--slurm-aeroel", "AEROELD_SLURM_AEROEL",
+       "slurm: the aeroel program as the compute nodes see it (default: the one beside "
+       "aeroeld)",
+       [](ServiceConfig& c, const std::string& v) -> std::optional<std::string> {
+         c.slurm_aeroel = v;
+         return std::nullopt;
+       }},
+      {"--slurm-poll-ms", "AEROELD_SLURM_POLL_MS",
+       "slurm: milliseconds between looks at the jobs and their files (default 500)",
+       [](ServiceConfig& c, const std::string& v) { return parse_int(v, 50, c.slurm_poll_ms); }},
   };
   return list;
 }
@@ -149,18 +204,22 @@ std::optional<std::string> parse_service_config(
   }
   // Debian's cpp-httplib (built with select) answers 500 on a socket numbered 1024 or more.
   if (config.max_connections > 900) return "--max-connections must be <= 900";
+  if (config.executor == "slurm" && config.slurm_workdir.empty()) {
+    return "--executor slurm needs --slurm-workdir, a directory the compute nodes share";
+  }
   return std::nullopt;
 }
 
 std::string service_usage() {
   std::string text =
       "usage: aeroeld [OPTIONS]\n\nThe aeroel service: REST API under /v1, a web page at /, "
-      "cases run by worker threads and\nstored in SQLite. Each option also reads from its "
+      "cases run by worker threads\n(or as Slurm jobs) and stored in SQLite. Each option also reads from its "
       "environment variable; the flag wins.\n\n";
   for (const Option& o : options()) {
     text += "  " + std::string(o.flag) + " VALUE  (" + o.env + ")\n      " + o.help + "\n";
   }
-  text += "\nSIGTERM or SIGINT stops it: running cases go back to the queue, exit 0.\n"
+  text += "\nSIGTERM or SIGINT stops it, exit 0: cases running on its threads go back to the queue;\n"
+          "Slurm jobs keep running and the next start follows them.\n"
           "docs/service.md describes the API.\n";
   return text;
 }

@@ -26,10 +26,19 @@ struct ServiceConfig {
   int http_threads = 0;         // 0: max_subscribers + max_downloads + 16, so that streams
                                 // and slow readers never take every thread
   int max_connections = 512;    // open at once; a connection costs a socket, not a thread
-  int request_timeout_s = 10;
-  long min_free_mb = 64;        // free disk below which /readyz says not ready   // for a request's head and body to arrive in full
+  int request_timeout_s = 10;   // for a request's head and body to arrive in full
+  long min_free_mb = 64;        // free disk below which /readyz says not ready
   int heartbeat_s = 15;         // comment line on an idle event stream, for proxies' timeouts
   std::string web_dir;          // serve the page from here instead of the embedded copy
+  // Who runs the cases (executors.h): "threads" (`workers` threads here) or "slurm".
+  std::string executor = "threads";
+  std::string slurm_workdir;                 // required by the slurm executor
+  std::string slurm_partition;               // empty: the cluster's default partition
+  std::string slurm_time_limit;              // sbatch --time; empty: the partition's
+  int slurm_max_jobs = 8;                    // jobs pending or running at once
+  std::vector<std::string> slurm_sbatch_args;  // passed through, in order
+  std::string slurm_aeroel;                  // empty: the aeroel beside aeroeld
+  int slurm_poll_ms = 500;
 };
 
 // Parses the flags after the program name; `env` returns the variable's value or nullopt.

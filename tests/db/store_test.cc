@@ -50,7 +50,7 @@ TEST_F(StoreTest, CreatesMigratesAndUsesWal) {
   // Reopening applies nothing again and keeps the data.
   Store store(db_path());
   EXPECT_EQ(store.schema_version(), static_cast<int>(migrations().size()));
-  EXPECT_EQ(store.count_with_status("queued"), 1);
+  EXPECT_EQ(store.count_with_status(JobStatus::Queued), 1);
   sqlite3* db = nullptr;
   ASSERT_EQ(sqlite3_open(db_path().c_str(), &db), SQLITE_OK);
   sqlite3_stmt* s = nullptr;
@@ -65,14 +65,14 @@ TEST_F(StoreTest, ClaimTakesTheOldestQueuedCase) {
   Store store(db_path());
   const auto first = store.insert_case(a_case("first")).id;
   const auto second = store.insert_case(a_case("second")).id;
-  const auto claimed = store.claim_next();
+  const auto claimed = store.claim_next("threads");
   ASSERT_TRUE(claimed);
   EXPECT_EQ(claimed->id, first);
-  EXPECT_EQ(claimed->status, "running");
+  EXPECT_EQ(claimed->status, JobStatus::Running);
   EXPECT_EQ(claimed->attempts, 1);
   EXPECT_TRUE(claimed->started_ms);
-  EXPECT_EQ(store.claim_next()->id, second);
-  EXPECT_FALSE(store.claim_next());
+  EXPECT_EQ(store.claim_next("threads")->id, second);
+  EXPECT_FALSE(store.claim_next("threads"));
 }
 
 // Four threads, each with its own connection, race for 200 cases: each case is claimed
@@ -85,7 +85,7 @@ TEST_F(StoreTest, ConcurrentClaimsNeverShareACase) {
   std::vector<std::thread> threads;
   for (auto& mine : taken) {
     threads.emplace_back([&store, &mine] {
-      while (const auto c = store.claim_next()) mine.push_back(c->id);
+      while (const auto c = store.claim_next("threads")) mine.push_back(c->id);
     });
   }
   for (auto& t : threads) t.join();
@@ -94,13 +94,13 @@ TEST_F(StoreTest, ConcurrentClaimsNeverShareACase) {
   EXPECT_EQ(all.size(), static_cast<std::size_t>(kCases));
   EXPECT_EQ(std::set<std::int64_t>(all.begin(), all.end()).size(),
             static_cast<std::size_t>(kCases));
-  EXPECT_EQ(store.count_with_status("running"), kCases);
+  EXPECT_EQ(store.count_with_status(JobStatus::Running), kCases);
 }
 
 TEST_F(StoreTest, SamplesAreOrderedAndResentStepsReplaced) {
   Store store(db_path());
   const auto id = store.insert_case(a_case("a")).id;
-  store.claim_next();
+  store.claim_next("threads");
   store.append_samples(id, {{0, 0.0, "0,0\n"}, {5, 0.5, "5,0.5\n"}}, 0.25);
   store.append_samples(id, {{5, 0.5, "5,0.5\n"}, {10, 1.0, "10,1\n"}}, 0.5);
   const auto rows = store.samples(id, -1, 100);
@@ -121,28 +121,28 @@ TEST_F(StoreTest, RequeueRunningAfterACrash) {
     done = store.insert_case(a_case("done")).id;
     running = store.insert_case(a_case("running")).id;
     cancelling = store.insert_case(a_case("cancelling")).id;
-    store.claim_next();
+    store.claim_next("threads");
     store.append_samples(done, {{0, 0.0, "0\n"}}, 1.0);
     store.put_file(done, {"summary.json", "application/json", "{}"});
-    store.finish_case(done, "succeeded", "{}", std::nullopt);
-    store.claim_next();
+    store.finish_case(done, JobStatus::Succeeded, "{}", std::nullopt);
+    store.claim_next("threads");
     store.append_samples(running, {{0, 0.0, "0\n"}}, 0.1);
     store.put_file(running, {"case.json", "application/json", "{}"});
-    store.claim_next();
+    store.claim_next("threads");
     EXPECT_TRUE(store.request_cancel(cancelling));
   }
   Store store(db_path());
-  EXPECT_EQ(store.requeue_running(), 1);
-  EXPECT_EQ(store.get_case(running)->status, "queued");
+  EXPECT_EQ(store.requeue_running("threads"), 1);
+  EXPECT_EQ(store.get_case(running)->status, JobStatus::Queued);
   EXPECT_EQ(store.sample_count(running), 0);
   EXPECT_TRUE(store.file_names(running).empty());
   EXPECT_FALSE(store.get_case(running)->started_ms);
-  EXPECT_EQ(store.get_case(cancelling)->status, "cancelled");
-  EXPECT_EQ(store.get_case(done)->status, "succeeded");
+  EXPECT_EQ(store.get_case(cancelling)->status, JobStatus::Cancelled);
+  EXPECT_EQ(store.get_case(done)->status, JobStatus::Succeeded);
   EXPECT_EQ(store.sample_count(done), 1);
   EXPECT_EQ(store.file(done, "summary.json")->body, "{}");
   // The re-queued case is claimed again, as its second attempt.
-  const auto again = store.claim_next();
+  const auto again = store.claim_next("threads");
   ASSERT_TRUE(again);
   EXPECT_EQ(again->id, running);
   EXPECT_EQ(again->attempts, 2);
@@ -155,11 +155,11 @@ TEST_F(StoreTest, CancelAndPurgeRespectTheStatus) {
   EXPECT_FALSE(store.request_cancel(queued));  // not running
   EXPECT_TRUE(store.cancel_queued(queued));
   EXPECT_FALSE(store.cancel_queued(queued));
-  EXPECT_EQ(store.get_case(queued)->status, "cancelled");
+  EXPECT_EQ(store.get_case(queued)->status, JobStatus::Cancelled);
   EXPECT_TRUE(store.get_case(queued)->finished_ms);
   EXPECT_TRUE(store.purge(queued));
   EXPECT_FALSE(store.get_case(queued));
-  EXPECT_FALSE(store.claim_next());
+  EXPECT_FALSE(store.claim_next("threads"));
 }
 
 TEST_F(StoreTest, ListsNewestFirstWithACursor) {
@@ -172,9 +172,9 @@ TEST_F(StoreTest, ListsNewestFirstWithACursor) {
   const auto page2 = store.list_cases(std::nullopt, 2, page1.back().id);
   ASSERT_EQ(page2.size(), 2u);
   EXPECT_EQ(page2[0].id, 3);
-  store.claim_next();
-  EXPECT_EQ(store.list_cases(std::string("running"), 10, std::nullopt).size(), 1u);
-  EXPECT_EQ(store.count_by_status().at("queued"), 4);
+  store.claim_next("threads");
+  EXPECT_EQ(store.list_cases(JobStatus::Running, 10, std::nullopt).size(), 1u);
+  EXPECT_EQ(store.count_by_status().at(JobStatus::Queued), 4);
 }
 
 }  // namespace

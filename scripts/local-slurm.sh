@@ -1,0 +1,153 @@
+#!/usr/bin/env bash
+# A real single-node Slurm on this machine, for trying aeroeld's Slurm executor and for the
+# cluster tests: Debian's slurmctld, slurmd and munge, run as root without systemd, every
+# file (configuration, key, sockets, state, logs, pid files) under one directory.
+#
+#   scripts/local-slurm.sh start  [DIR]   start munged, slurmctld, slurmd; print SLURM_CONF
+#   scripts/local-slurm.sh stop   [DIR]   stop them by their pid files
+#   scripts/local-slurm.sh status [DIR]   which are running, and sinfo
+#   scripts/local-slurm.sh ctld-stop|ctld-start [DIR]   the controller alone (fault drills)
+#
+# DIR defaults to $AEROEL_SLURM_DIR or /tmp/aeroel-slurm. The ports are SLURMCTLD_PORT and
+# SLURMD_PORT (6817, 6818), so that a second instance can run beside a first. What this is
+# not (accounting, several nodes, cgroups): docs/cluster.md. The facts it rests on:
+# ../shared/docs/slurm-local.md.
+set -euo pipefail
+
+command="${1:-}"
+dir="${2:-${AEROEL_SLURM_DIR:-/tmp/aeroel-slurm}}"
+ctld_port="${SLURMCTLD_PORT:-6817}"
+slurmd_port="${SLURMD_PORT:-6818}"
+conf="$dir/slurm.conf"
+socket="$dir/munge/munge.socket"
+
+die() { echo "local-slurm: $*" >&2; exit 1; }
+
+running() {  # running PIDFILE
+  [ -s "$1" ] && kill -0 "$(cat "$1")" 2>/dev/null
+}
+
+stop_pidfile() {  # stop_pidfile NAME PIDFILE
+  local pidfile="$2" pid
+  running "$pidfile" || { rm -f "$pidfile"; return 0; }
+  pid="$(cat "$pidfile")"
+  kill -TERM "$pid" 2>/dev/null || true
+  for _ in $(seq 100); do
+    kill -0 "$pid" 2>/dev/null || break
+    sleep 0.1
+  done
+  if kill -0 "$pid" 2>/dev/null; then
+    echo "local-slurm: $1 ($pid) ignored SIGTERM for 10 s; killing it" >&2
+    kill -KILL "$pid" 2>/dev/null || true
+  fi
+  rm -f "$pidfile"
+}
+
+write_conf() {
+  local host topology
+  host="$(hostname -s)"
+  # slurmd -C prints this node's topology as slurm.conf wants it (the first line).
+  topology="$(slurmd -C | head -1 | sed -e 's/^NodeName=[^ ]* //' -e 's/ UpTime=.*//')"
+  cat > "$conf" <<EOF
+# Written by scripts/local-slurm.sh: one node, no accounting, no cgroups.
+ClusterName=aeroel-local
+SlurmctldHost=$host
+SlurmctldPort=$ctld_port
+SlurmdPort=$slurmd_port
+SlurmUser=root
+SlurmdUser=root
+AuthType=auth/munge
+CredType=cred/munge
+AuthInfo=socket=$socket
+StateSaveLocation=$dir/state
+SlurmdSpoolDir=$dir/spool
+SlurmctldPidFile=$dir/slurmctld.pid
+SlurmdPidFile=$dir/slurmd.pid
+SlurmctldLogFile=$dir/log/slurmctld.log
+SlurmdLogFile=$dir/log/slurmd.log
+ProctrackType=proctrack/linuxproc
+TaskPlugin=task/none
+JobAcctGatherType=jobacct_gather/none
+AccountingStorageType=accounting_storage/none
+JobCompType=jobcomp/none
+SelectType=select/cons_tres
+SelectTypeParameters=CR_Core
+MpiDefault=none
+ReturnToService=2
+# A job past its time limit gets SIGTERM, then SIGKILL 5 s later (aeroel stops at SIGTERM).
+KillWait=5
+NodeName=$host $topology State=UNKNOWN
+PartitionName=debug Nodes=$host Default=YES MaxTime=INFINITE State=UP
+EOF
+}
+
+start_munge() {
+  running "$dir/munge/munged.pid" && return 0
+  install -d -m 0755 -o munge -g munge "$dir/munge"
+  if [ ! -s "$dir/munge/munge.key" ]; then
+    dd if=/dev/urandom of="$dir/munge/munge.key" bs=1024 count=1 status=none
+    chown munge:munge "$dir/munge/munge.key"
+    chmod 0400 "$dir/munge/munge.key"
+  fi
+  runuser -u munge -- /usr/sbin/munged --socket="$socket" --key-file="$dir/munge/munge.key" \
+    --pid-file="$dir/munge/munged.pid" --log-file="$dir/munge/munged.log" \
+    --seed-file="$dir/munge/munged.seed"
+  munge -S "$socket" -n | unmunge -S "$socket" > /dev/null || die "munged does not answer"
+}
+
+start_ctld() {
+  running "$dir/slurmctld.pid" && return 0
+  slurmctld -f "$conf"
+}
+
+wait_idle() {
+  for _ in $(seq 100); do
+    state="$(SLURM_CONF="$conf" sinfo -h -o %t 2>/dev/null | head -1 || true)"
+    case "$state" in idle|mix|alloc) return 0 ;; esac
+    sleep 0.2
+  done
+  die "the node is not idle after 20 s (sinfo: '${state:-no answer}'); logs in $dir/log"
+}
+
+case "$command" in
+  start)
+    [ "$(id -u)" -eq 0 ] || die "runs slurmd and munged as root and munge; run it as root"
+    for tool in slurmctld slurmd sinfo munged; do
+      command -v "$tool" > /dev/null || die "$tool is missing: scripts/install-deps.sh installs it"
+    done
+    mkdir -p "$dir"/{state,spool,log}
+    chmod 0755 "$dir"
+    write_conf
+    start_munge
+    start_ctld
+    running "$dir/slurmd.pid" || slurmd -f "$conf"
+    wait_idle
+    echo "export SLURM_CONF=$conf"
+    ;;
+  stop)
+    stop_pidfile slurmd "$dir/slurmd.pid"
+    stop_pidfile slurmctld "$dir/slurmctld.pid"
+    stop_pidfile munged "$dir/munge/munged.pid"
+    ;;
+  ctld-stop)
+    stop_pidfile slurmctld "$dir/slurmctld.pid"
+    ;;
+  ctld-start)
+    start_ctld
+    wait_idle
+    ;;
+  status)
+    for daemon in munge/munged slurmctld slurmd; do
+      if running "$dir/$daemon.pid"; then
+        echo "${daemon#munge/}: running ($(cat "$dir/$daemon.pid"))"
+      else
+        echo "${daemon#munge/}: stopped"
+      fi
+    done
+    [ -f "$conf" ] && SLURM_CONF="$conf" sinfo 2>&1 || true
+    ;;
+  *)
+    sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'
+    exit 2
+    ;;
+esac

@@ -1,0 +1,13 @@
+#include "server/executor.h"
+
+namespace aeroel::server {
+
+void record_end(ExecutorContext& context, std::int64_t id, db::JobStatus status,
+                double seconds, const std::optional<std::string>& summary_json,
+                const std::optional<std::string>& error) {
+  context.metrics.record_run(std::string(db::name(status)), seconds);
+  context.store.finish_case(id, status, summary_json, error);
+  context.hub.publish();
+}
+
+}  // namespace aeroel::server

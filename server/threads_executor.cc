@@ -1,0 +1,171 @@
+#include "server/threads_executor.h"
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <iostream>
+
+#include "api/case.h"
+#include "server/runner.h"
+#include "server/store_sink.h"
+
+namespace aeroel::server {
+
+namespace {
+
+constexpr int kWorkerNice = 10;
+
+db::JobStatus job_status(RunStatus s) {
+  switch (s) {
+    case RunStatus::Succeeded:
+      return db::JobStatus::Succeeded;
+    case RunStatus::Failed:
+      return db::JobStatus::Failed;
+    case RunStatus::Cancelled:
+      return db::JobStatus::Cancelled;
+  }
+  return db::JobStatus::Failed;
+}
+
+}  // namespace
+
+ThreadsExecutor::ThreadsExecutor(ExecutorContext& context, int workers)
+    : context_(context), count_(workers) {}
+
+ThreadsExecutor::~ThreadsExecutor() { stop(); }
+
+void ThreadsExecutor::open() {
+  // The cases this executor ran died with the process that ran them.
+  const int requeued = context_.store.requeue_running(kind());
+  if (requeued > 0) {
+    std::cerr << "aeroeld: re-queued " << requeued
+              << " case(s) left running by an earlier process\n";
+  }
+  const auto held = context_.store.unfinished_taken_by("slurm");
+  if (!held.empty()) {
+    std::cerr << "aeroeld: " << held.size()
+              << " case(s) belong to Slurm jobs of an earlier daemon; they wait for "
+                 "`aeroeld --executor slurm` on this database to follow them\n";
+  }
+  for (int i = 0; i < count_; ++i) threads_.emplace_back([this] { loop(); });
+}
+
+void ThreadsExecutor::start(const db::CaseRecord& record) {
+  {
+    std::lock_guard lock(mutex_);
+    ++in_flight_;
+    assigned_.push_back(record);
+    cancel_flags_[record.id] = std::make_shared<std::atomic<bool>>(stopping_.load());
+  }
+  work_.notify_one();
+}
+
+void ThreadsExecutor::cancel(std::int64_t id) {
+  std::lock_guard lock(mutex_);
+  const auto found = cancel_flags_.find(id);
+  if (found != cancel_flags_.end()) found->second->store(true);
+}
+
+void ThreadsExecutor::stop() {
+  {
+    std::lock_guard lock(mutex_);
+    stopping_ = true;
+    for (auto& [id, flag] : cancel_flags_) flag->store(true);
+  }
+  work_.notify_all();
+  for (std::thread& t : threads_) {
+    if (t.joinable()) t.join();
+  }
+  threads_.clear();
+  // Started but never taken by a thread: back to the queue as they were.
+  std::lock_guard lock(mutex_);
+  for (const db::CaseRecord& r : assigned_) {
+    try {
+      context_.store.requeue(r.id);
+    } catch (const std::exception& e) {
+      std::cerr << "aeroeld: case " << r.id << " cannot be re-queued: " << e.what() << "\n";
+    }
+  }
+  assigned_.clear();
+}
+
+ExecutorReadiness ThreadsExecutor::readiness() const {
+  const int alive = alive_.load();
+  return {alive == count_, api::Json{{"workers_alive", alive}, {"workers", count_}}};
+}
+
+void ThreadsExecutor::loop() {
+  // Linux nices threads one by one: the solver yields the cores to the HTTP threads, so
+  // the API and the streams stay responsive however long the runs are.
+  setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), kWorkerNice);
+  ++alive_;
+  for (;;) {
+    db::CaseRecord record;
+    std::shared_ptr<std::atomic<bool>> cancel_flag;
+    {
+      std::unique_lock lock(mutex_);
+      work_.wait(lock, [&] { return stopping_ || !assigned_.empty(); });
+      if (stopping_) break;
+      record = std::move(assigned_.front());
+      assigned_.pop_front();
+      cancel_flag = cancel_flags_[record.id];
+    }
+    context_.hub.publish();
+    run_one(record, cancel_flag);
+    {
+      std::lock_guard lock(mutex_);
+      cancel_flags_.erase(record.id);
+    }
+    --in_flight_;
+    context_.hub.publish();
+    context_.room_freed();
+  }
+  --alive_;
+}
+
+void ThreadsExecutor::run_one(const db::CaseRecord& record,
+                              const std::shared_ptr<std::atomic<bool>>& cancel_flag) {
+  db::Store& store = context_.store;
+  // A DELETE between the claim and start() set only the store's flag.
+  if (record.cancel_requested || store.cancel_requested(record.id)) cancel_flag->store(true);
+
+  const auto start = std::chrono::steady_clock::now();
+  const auto finish = [&](db::JobStatus status, const std::optional<std::string>& summary,
+                          const std::optional<std::string>& error) {
+    record_end(context_, record.id, status,
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+               summary, error);
+  };
+  try {
+    const api::Result<api::Case> c = api::parse_case_text(record.case_json);
+    if (!c.ok()) {
+      // The case was validated before it was stored; this is a bug or a foreign database.
+      finish(db::JobStatus::Failed, std::nullopt,
+             "stored case no longer valid: " + api::to_string(c.errors().front()));
+      return;
+    }
+    StoreSink sink(store, context_.hub, record.id, [&] { return !cancel_flag->load(); });
+    const RunOutcome outcome = run(c.value(), sink);
+    sink.flush();
+    if (outcome.status == RunStatus::Cancelled && stopping_ &&
+        !store.cancel_requested(record.id)) {
+      // Shutdown, not a user's cancel: the case runs again at the next start.
+      store.requeue(record.id);
+      return;
+    }
+    const std::string summary = api::pretty_json(outcome.summary);
+    store.put_file(record.id, {"summary.json", "application/json", summary});
+    finish(job_status(outcome.status), summary,
+           outcome.error.empty() ? std::nullopt : std::optional<std::string>(outcome.error));
+  } catch (const std::exception& e) {
+    try {
+      finish(db::JobStatus::Failed, std::nullopt, std::string("internal: ") + e.what());
+    } catch (const std::exception& again) {
+      std::cerr << "aeroeld: case " << record.id << " failed and cannot be recorded: "
+                << again.what() << "\n";
+    }
+  }
+}
+
+}  // namespace aeroel::server
