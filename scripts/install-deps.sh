@@ -4,9 +4,12 @@
 set -euo pipefail
 
 # make: cmake's generator (a minimal Debian has none). python3 runs the client tests;
-# chromium is the headless browser of the web page test.
+# chromium is the headless browser of the web page test. slurmctld, slurmd, slurm-client
+# and munge are the single-node Slurm of the cluster tests (scripts/local-slurm.sh) and the
+# client commands of aeroeld's Slurm executor (sbatch, squeue, scancel, scontrol).
 packages=(g++ make cmake pkg-config libeigen3-dev libcpp-httplib-dev nlohmann-json3-dev
-          libsqlite3-dev libgtest-dev python3 chromium)
+          libsqlite3-dev libgtest-dev python3 chromium
+          slurmctld slurmd slurm-client munge)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -9,7 +9,10 @@
 #   scripts/local-slurm.sh ctld-stop|ctld-start [DIR]   the controller alone (fault drills)
 #
 # DIR defaults to $AEROEL_SLURM_DIR or /tmp/aeroel-slurm. The ports are SLURMCTLD_PORT and
-# SLURMD_PORT (6817, 6818), so that a second instance can run beside a first. What this is
+# SLURMD_PORT (6817, 6818), so that a second instance can run beside a first.
+# LOCAL_SLURM_CPUS=N declares N CPUs on the node whatever it has (SlurmdParameters=
+# config_overrides), so that more jobs run at once than there are cores: the cluster tests
+# need it on a 2-core machine, where one long job would otherwise hold half the node. What this is
 # not (accounting, several nodes, cgroups): docs/cluster.md. The facts it rests on:
 # ../shared/docs/slurm-local.md.
 set -euo pipefail
@@ -48,6 +51,12 @@ write_conf() {
   host="$(hostname -s)"
   # slurmd -C prints this node's topology as slurm.conf wants it (the first line).
   topology="$(slurmd -C | head -1 | sed -e 's/^NodeName=[^ ]* //' -e 's/ UpTime=.*//')"
+  overrides=""
+  if [ -n "${LOCAL_SLURM_CPUS:-}" ]; then
+    memory="$(echo "$topology" | sed -n 's/.*\(RealMemory=[0-9]*\).*/\1/p')"
+    topology="CPUs=$LOCAL_SLURM_CPUS Boards=1 SocketsPerBoard=1 CoresPerSocket=$LOCAL_SLURM_CPUS ThreadsPerCore=1 $memory"
+    overrides="SlurmdParameters=config_overrides"
+  fi
   cat > "$conf" <<EOF
 # Written by scripts/local-slurm.sh: one node, no accounting, no cgroups.
 ClusterName=aeroel-local
@@ -76,6 +85,7 @@ MpiDefault=none
 ReturnToService=2
 # A job past its time limit gets SIGTERM, then SIGKILL 5 s later (aeroel stops at SIGTERM).
 KillWait=5
+$overrides
 NodeName=$host $topology State=UNKNOWN
 PartitionName=debug Nodes=$host Default=YES MaxTime=INFINITE State=UP
 EOF

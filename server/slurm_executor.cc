@@ -401,7 +401,9 @@ void SlurmExecutor::end(Job& job, const std::optional<SlurmJobState>& state) {
     if (parsed.ok() && parsed.value().is_object()) {
       const api::Json& s = parsed.value();
       if (s.contains("status") && s["status"].is_string()) {
-        run_status = db::parse_job_status(s["status"].get<std::string>());
+        // Flow and structure summaries say "completed" where the others say "succeeded".
+        const std::string said = s["status"].get<std::string>();
+        run_status = said == "completed" ? db::JobStatus::Succeeded : db::parse_job_status(said);
       }
       if (s.contains("error") && s["error"].is_string()) run_error = s["error"].get<std::string>();
     }
@@ -439,6 +441,8 @@ void SlurmExecutor::end(Job& job, const std::optional<SlurmJobState>& state) {
     }
   }
   if (status == db::JobStatus::Succeeded) error.clear();
+  // Ended between two looks: it ran, though never seen running.
+  if (!job.running_recorded) context_.store.mark_job_running(job.case_id);
   const double seconds =
       job.started_ms ? static_cast<double>(db::now_ms() - *job.started_ms) / 1000.0 : 0.0;
   record_end(context_, job.case_id, status, seconds, summary,

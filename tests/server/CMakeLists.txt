@@ -78,3 +78,34 @@ if(AEROEL_LIBFUZZER)
   target_link_options(input_libfuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(input_libfuzzer PRIVATE aeroel_service)
 endif()
+
+# Issue 16: the Slurm executor against a real single-node Slurm. LocalSlurmStart brings one
+# up with scripts/local-slurm.sh (on ports 6917/6918, beside any the user runs on Slurm's
+# default ports) before the cluster tests, LocalSlurmStop takes it down after them. The
+# tests that touch the controller hold a lock; the time-limit test, which waits out Slurm's
+# one-minute minimum, runs beside them.
+set(AEROEL_TEST_SLURM_DIR ${CMAKE_BINARY_DIR}/local-slurm)
+set(AEROEL_LOCAL_SLURM ${PROJECT_SOURCE_DIR}/scripts/local-slurm.sh)
+add_test(NAME LocalSlurmStart COMMAND ${AEROEL_LOCAL_SLURM} start ${AEROEL_TEST_SLURM_DIR})
+add_test(NAME LocalSlurmStop COMMAND ${AEROEL_LOCAL_SLURM} stop ${AEROEL_TEST_SLURM_DIR})
+set_tests_properties(LocalSlurmStart PROPERTIES FIXTURES_SETUP local_slurm LABELS cluster
+                     ENVIRONMENT "SLURMCTLD_PORT=6917;SLURMD_PORT=6918;LOCAL_SLURM_CPUS=8"
+                     TIMEOUT 60)
+set_tests_properties(LocalSlurmStop PROPERTIES FIXTURES_CLEANUP local_slurm LABELS cluster
+                     TIMEOUT 60)
+add_executable(slurm_executor_test slurm_executor_test.cc)
+target_link_libraries(slurm_executor_test PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json
+                                                  GTest::gtest GTest::gtest_main)
+target_include_directories(slurm_executor_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(slurm_executor_test PRIVATE AEROELD_BINARY="$<TARGET_FILE:aeroeld>"
+                                                       AEROEL_LOCAL_SLURM="${AEROEL_LOCAL_SLURM}")
+add_dependencies(slurm_executor_test aeroeld aeroel)
+gtest_discover_tests(slurm_executor_test TEST_FILTER "-*TimeLimit*"
+                     PROPERTIES LABELS cluster FIXTURES_REQUIRED local_slurm
+                                RESOURCE_LOCK local_slurm_controller TIMEOUT 600
+                                ENVIRONMENT SLURM_CONF=${AEROEL_TEST_SLURM_DIR}/slurm.conf
+                                DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(slurm_executor_test TEST_FILTER "*TimeLimit*"
+                     PROPERTIES LABELS cluster FIXTURES_REQUIRED local_slurm TIMEOUT 600
+                                ENVIRONMENT SLURM_CONF=${AEROEL_TEST_SLURM_DIR}/slurm.conf
+                                DISCOVERY_TIMEOUT 60)
