@@ -60,7 +60,7 @@ write_conf() {
   cat > "$conf" <<EOF
 # Written by scripts/local-slurm.sh: one node, no accounting, no cgroups.
 ClusterName=aeroel-local
-SlurmctldHost=$host
+SlurmctldHost=$host(127.0.0.1)
 SlurmctldPort=$ctld_port
 SlurmdPort=$slurmd_port
 SlurmUser=root
@@ -86,7 +86,7 @@ ReturnToService=2
 # A job past its time limit gets SIGTERM, then SIGKILL 5 s later (aeroel stops at SIGTERM).
 KillWait=5
 $overrides
-NodeName=$host $topology State=UNKNOWN
+NodeName=$host NodeAddr=127.0.0.1 $topology State=UNKNOWN
 PartitionName=debug Nodes=$host Default=YES MaxTime=INFINITE State=UP
 EOF
 }

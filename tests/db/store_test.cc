@@ -177,5 +177,59 @@ TEST_F(StoreTest, ListsNewestFirstWithACursor) {
   EXPECT_EQ(store.count_by_status().at(JobStatus::Queued), 4);
 }
 
+// A case handed to a scheduler: pending (queued with a job id) it is not claimable again,
+// a cancel is a request, not an immediate cancellation; the scheduler's start makes it
+// running; it finishes from either state; and start-up re-queueing leaves it alone.
+TEST_F(StoreTest, ACaseWithASchedulerIsFollowedNotClaimedAgain) {
+  Store store(db_path());
+  const auto pending = store.insert_case(a_case("pending")).id;
+  const auto local = store.insert_case(a_case("local")).id;
+  ASSERT_EQ(store.claim_next("slurm")->id, pending);
+  EXPECT_EQ(store.get_case(pending)->executor, "slurm");
+  store.set_job(pending, "4711");
+  const CaseRecord held = *store.get_case(pending);
+  EXPECT_EQ(held.status, JobStatus::Queued);
+  EXPECT_EQ(held.job_id, "4711");
+  EXPECT_FALSE(held.started_ms);
+  EXPECT_EQ(store.claim_next("threads")->id, local) << "the pending case is skipped";
+  EXPECT_FALSE(store.claim_next("threads"));
+  EXPECT_FALSE(store.cancel_queued(pending));
+  EXPECT_TRUE(store.request_cancel(pending));
+
+  EXPECT_EQ(store.requeue_running("threads"), 1);  // `local`, not the Slurm case
+  EXPECT_EQ(store.get_case(pending)->job_id, "4711");
+  const auto taken = store.unfinished_taken_by("slurm");
+  ASSERT_EQ(taken.size(), 1u);
+  EXPECT_EQ(taken[0].id, pending);
+
+  store.mark_job_running(pending);
+  EXPECT_EQ(store.get_case(pending)->status, JobStatus::Running);
+  EXPECT_TRUE(store.get_case(pending)->started_ms);
+  store.finish_case(pending, JobStatus::Cancelled, "{}", std::nullopt);
+  EXPECT_EQ(store.get_case(pending)->status, JobStatus::Cancelled);
+  EXPECT_TRUE(store.unfinished_taken_by("slurm").empty());
+
+  // Pending cases finish too (a job cancelled before it started), and a requeue forgets
+  // the job id so the case can be claimed again.
+  const auto other = store.insert_case(a_case("other")).id;
+  store.claim_next("threads");  // `local` again
+  ASSERT_EQ(store.claim_next("slurm")->id, other);
+  store.set_job(other, "4712");
+  store.requeue(other);
+  EXPECT_FALSE(store.get_case(other)->job_id);
+  EXPECT_FALSE(store.get_case(other)->executor);
+  ASSERT_EQ(store.claim_next("slurm")->id, other);
+  store.set_job(other, "4713");
+  store.finish_case(other, JobStatus::Failed, std::nullopt, "TIMEOUT");
+  EXPECT_EQ(store.get_case(other)->status, JobStatus::Failed);
+}
+
+TEST(JobStatus, NamesRoundTrip) {
+  for (JobStatus s : kJobStatuses) EXPECT_EQ(parse_job_status(name(s)), s);
+  EXPECT_FALSE(parse_job_status("completed"));
+  EXPECT_TRUE(is_finished(JobStatus::Cancelled));
+  EXPECT_FALSE(is_finished(JobStatus::Queued));
+}
+
 }  // namespace
 }  // namespace aeroel::db

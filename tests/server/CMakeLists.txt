@@ -12,6 +12,7 @@ target_compile_definitions(cli_test PRIVATE AEROEL_BINARY="$<TARGET_FILE:aeroel>
 add_dependencies(cli_test aeroel)
 aeroel_test(service_parts_test unit service_parts_test.cc LIBS aeroel_service)
 aeroel_test(request_framing_test unit request_framing_test.cc LIBS aeroel_service)
+aeroel_test(executor_parts_test unit executor_parts_test.cc LIBS aeroel_service)
 
 # The daemon end to end: a real aeroeld on 127.0.0.1, a temporary database, real HTTP.
 aeroel_test(service_test service service_test.cc
