@@ -13,6 +13,15 @@ double frequency_ratio(double mach, const aeroelastic::Crossing& c) {
   return c.frequency * c.u_star / (2.0 * mach);
 }
 
+// A point's lowest destabilizing crossing (crossings are in U* order), or null.
+const Json* lowest_flutter(const Json& point) {
+  if (!point.contains("crossings")) return nullptr;
+  for (const Json& x : point["crossings"]) {
+    if (x.value("destabilizing", false)) return &x;
+  }
+  return nullptr;
+}
+
 }  // namespace
 
 std::string boundary_csv_header() {
@@ -61,36 +70,61 @@ Json boundary_point_json(const structure::TypicalSection& section, const Boundar
 
 Json boundary_summary(const FlutterBoundaryCase& c, const std::vector<BoundaryPoint>& points,
                       long runs, double wall_time_s) {
-  const structure::TypicalSection& section = c.base.section;
   Json list = Json::array();
+  for (const BoundaryPoint& p : points) list.push_back(boundary_point_json(c.base.section, p));
+  return boundary_summary(c, list, runs, wall_time_s);
+}
+
+Json boundary_summary(const FlutterBoundaryCase& c, const Json& points, long runs,
+                      double wall_time_s) {
   Json dip = nullptr;
   int failed = 0;
-  for (const BoundaryPoint& p : points) {
-    list.push_back(boundary_point_json(section, p));
-    if (!p.result) {
+  for (const Json& p : points) {
+    if (p.value("status", "") != "succeeded") {
       ++failed;
       continue;
     }
-    for (const aeroelastic::Crossing& x : p.result->scan.crossings) {
-      if (!x.destabilizing) continue;
-      const double vf = flutter_speed_index(section, x.u_star);
-      if (dip.is_null() || vf < dip["flutter_speed_index"].get<double>()) {
-        dip = {{"mach", p.mach}, {"flutter_speed_index", vf}, {"u_star", x.u_star}};
-      }
-      break;  // the lowest destabilizing crossing of this Mach number
+    const Json* lowest = lowest_flutter(p);
+    if (lowest && (dip.is_null() || (*lowest)["flutter_speed_index"].get<double>() <
+                                        dip["flutter_speed_index"].get<double>())) {
+      dip = {{"mach", p["mach"]},
+             {"flutter_speed_index", (*lowest)["flutter_speed_index"]},
+             {"u_star", (*lowest)["u_star"]}};
     }
   }
   return Json{{"kind", std::string(FlutterBoundaryCase::kind)},
               {"name", c.name},
               {"status", "succeeded"},
               {"time_unit", std::string(FlutterBoundaryCase::time_unit)},
-              {"mu", section.mu},
-              {"points", list},
+              {"mu", c.base.section.mu},
+              {"points", points},
               {"points_failed", failed},
               {"dip", dip},
               {"runs", runs},
               {"wall_time_s", wall_time_s},
               {"theodorsen", theodorsen_reference(c.base)}};
+}
+
+std::string boundary_points_header() {
+  return "mach,status,flutter_speed_index,u_star,frequency_ratio,crossings,runs\n";
+}
+
+std::string boundary_point_row(const Json& point) {
+  const Json* lowest = point.value("status", "") == "succeeded" ? lowest_flutter(point) : nullptr;
+  char buffer[256];
+  if (lowest) {
+    std::snprintf(buffer, sizeof buffer, "%.10g,%s,%.10g,%.10g,%.10g,%zu,%ld\n",
+                  point["mach"].get<double>(), "succeeded",
+                  (*lowest)["flutter_speed_index"].get<double>(), (*lowest)["u_star"].get<double>(),
+                  (*lowest)["frequency_ratio"].get<double>(), point["crossings"].size(),
+                  point.value("runs", 0L));
+  } else {
+    const bool ran = point.value("status", "") == "succeeded";
+    std::snprintf(buffer, sizeof buffer, "%.10g,%s,,,,%zu,%ld\n", point["mach"].get<double>(),
+                  point.value("status", "failed").c_str(),
+                  ran ? point["crossings"].size() : std::size_t{0}, point.value("runs", 0L));
+  }
+  return buffer;
 }
 
 }  // namespace aeroel::api

@@ -35,5 +35,15 @@ Json boundary_point_json(const structure::TypicalSection& section, const Boundar
 // crossing over all points; null when none crossed) and the Theodorsen reference.
 Json boundary_summary(const FlutterBoundaryCase& c, const std::vector<BoundaryPoint>& points,
                       long runs, double wall_time_s);
+// The same from the points' JSON (boundary_point_json), as a parent case gathers them from
+// its children's summaries.
+Json boundary_summary(const FlutterBoundaryCase& c, const Json& points, long runs,
+                      double wall_time_s);
+
+// A parent case's series, one row per finished Mach point in the order they finished:
+// "mach,status,flutter_speed_index,u_star,frequency_ratio,crossings,runs", the lowest
+// destabilizing crossing's V_f, U* and omega/omega_alpha (empty when it has none).
+std::string boundary_points_header();
+std::string boundary_point_row(const Json& point);
 
 }  // namespace aeroel::api

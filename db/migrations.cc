@@ -49,6 +49,13 @@ ALTER TABLE cases ADD COLUMN executor TEXT;
 ALTER TABLE cases ADD COLUMN job_id TEXT;
 CREATE INDEX cases_by_job ON cases (job_id) WHERE job_id IS NOT NULL;
 )sql",
+    // 3: a case made of child cases (a flutter boundary's Mach points): the parent counts its
+    // children and is never claimed; each child names its parent.
+    R"sql(
+ALTER TABLE cases ADD COLUMN parent_id INTEGER REFERENCES cases (id);
+ALTER TABLE cases ADD COLUMN children INTEGER NOT NULL DEFAULT 0;
+CREATE INDEX cases_by_parent ON cases (parent_id) WHERE parent_id IS NOT NULL;
+)sql",
 };
 
 }  // namespace

@@ -174,7 +174,8 @@ class WriteTransaction {
 
 constexpr const char* kCaseColumns =
     "id, name, kind, status, case_json, progress, created_ms, started_ms, finished_ms, error, "
-    "summary_json, series_header, attempts, cancel_requested, executor, job_id";
+    "summary_json, series_header, attempts, cancel_requested, executor, job_id, parent_id, "
+    "children";
 
 // A case that has been claimed and not finished: running here, or held by a scheduler.
 constexpr const char* kTaken =
@@ -200,6 +201,8 @@ CaseRecord read_case(const Statement& s) {
   r.cancel_requested = s.integer(13) != 0;
   r.executor = s.optional_text(14);
   r.job_id = s.optional_text(15);
+  r.parent_id = s.optional_integer(16);
+  r.children = static_cast<int>(s.integer(17));
   return r;
 }
 
@@ -291,6 +294,85 @@ CaseRecord Store::insert_case(const NewCase& c) {
   return r;
 }
 
+CaseRecord Store::insert_family(const NewCase& parent, const std::vector<NewCase>& children) {
+  sqlite3* db = connection();
+  WriteTransaction tx(db);
+  const std::int64_t now = now_ms();
+  Statement p(db, (std::string("INSERT INTO cases (name, kind, status, case_json, created_ms, "
+                               "children) VALUES (?, ?, 'queued', ?, ?, ?) RETURNING ") +
+                   kCaseColumns)
+                      .c_str());
+  p.bind(parent.name)
+      .bind(parent.kind)
+      .bind(parent.case_json)
+      .bind(now)
+      .bind(static_cast<std::int64_t>(children.size()));
+  if (!p.step()) throw StoreError("insert returned no row");
+  const CaseRecord record = read_case(p);
+  p.run();
+  for (const NewCase& c : children) {
+    Statement(db,
+              "INSERT INTO cases (name, kind, status, case_json, created_ms, parent_id) "
+              "VALUES (?, ?, 'queued', ?, ?, ?)")
+        .bind(c.name)
+        .bind(c.kind)
+        .bind(c.case_json)
+        .bind(now)
+        .bind(record.id)
+        .run();
+  }
+  tx.commit();
+  return record;
+}
+
+std::vector<CaseRecord> Store::children_of(std::int64_t parent_id) {
+  Statement s(connection(), (std::string("SELECT ") + kCaseColumns +
+                             " FROM cases WHERE parent_id = ? ORDER BY id")
+                                .c_str());
+  s.bind(parent_id);
+  std::vector<CaseRecord> list;
+  while (s.step()) list.push_back(read_case(s));
+  return list;
+}
+
+std::vector<CaseRecord> Store::unfinished_parents() {
+  Statement s(connection(), (std::string("SELECT ") + kCaseColumns +
+                             " FROM cases WHERE children > 0 AND status IN ('queued', "
+                             "'running') ORDER BY id")
+                                .c_str());
+  std::vector<CaseRecord> list;
+  while (s.step()) list.push_back(read_case(s));
+  return list;
+}
+
+void Store::finish_parent(std::int64_t id, JobStatus status,
+                          const std::optional<std::string>& summary_json,
+                          const std::optional<std::string>& error) {
+  Statement(connection(),
+            "UPDATE cases SET status = ?, finished_ms = ?, summary_json = ?, error = ?, "
+            "progress = CASE WHEN ? = 'succeeded' THEN 1 ELSE progress END, "
+            "started_ms = COALESCE(started_ms, ?) "
+            "WHERE id = ? AND children > 0 AND status IN ('queued', 'running')")
+      .bind(status_text(status))
+      .bind(now_ms())
+      .bind(summary_json)
+      .bind(error)
+      .bind(status_text(status))
+      .bind(now_ms())
+      .bind(id)
+      .run();
+}
+
+bool Store::mark_cancel_requested(std::int64_t id) {
+  sqlite3* db = connection();
+  Statement(db,
+            "UPDATE cases SET cancel_requested = 1 WHERE id = ? AND status IN ('queued', "
+            "'running')")
+      .bind(id)
+      .run();
+  return sqlite3_changes(db) > 0;
+}
+
 std::optional<CaseRecord> Store::get_case(std::int64_t id) {
   Statement s(connection(),
               (std::string("SELECT ") + kCaseColumns + " FROM cases WHERE id = ?").c_str());
@@ -300,14 +382,17 @@ std::optional<CaseRecord> Store::get_case(std::int64_t id) {
 }
 
 std::vector<CaseRecord> Store::list_cases(const std::optional<JobStatus>& status, int limit,
-                                          std::optional<std::int64_t> before_id) {
+                                          std::optional<std::int64_t> before_id,
+                                          std::optional<std::int64_t> parent_id) {
   Statement s(connection(), (std::string("SELECT ") + kCaseColumns +
                              " FROM cases WHERE (?1 IS NULL OR status = ?1)"
-                             " AND (?2 IS NULL OR id < ?2) ORDER BY id DESC LIMIT ?3")
+                             " AND (?2 IS NULL OR id < ?2) AND (?4 IS NULL OR parent_id = ?4)"
+                             " ORDER BY id DESC LIMIT ?3")
                                 .c_str());
   s.bind(status ? std::optional<std::string>(status_text(*status)) : std::nullopt)
       .bind(before_id)
-      .bind(static_cast<std::int64_t>(limit));
+      .bind(static_cast<std::int64_t>(limit))
+      .bind(parent_id);
   std::vector<CaseRecord> list;
   while (s.step()) list.push_back(read_case(s));
   return list;
@@ -337,7 +422,8 @@ std::optional<CaseRecord> Store::claim_next(const std::string& executor) {
   Statement s(db, (std::string("UPDATE cases SET status = 'running', started_ms = ?, "
                                "progress = 0, attempts = attempts + 1, executor = ? "
                                "WHERE id = (SELECT id FROM cases WHERE status = 'queued' "
-                               "AND job_id IS NULL ORDER BY id LIMIT 1) RETURNING ") +
+                               "AND job_id IS NULL AND children = 0 ORDER BY id LIMIT 1) "
+                               "RETURNING ") +
                    kCaseColumns)
                       .c_str());
   s.bind(now_ms()).bind(executor);
@@ -345,6 +431,14 @@ std::optional<CaseRecord> Store::claim_next(const std::string& executor) {
   if (s.step()) claimed = read_case(s);
   s.run();
   s.reset();
+  // A parent runs from the moment its first child does.
+  if (claimed && claimed->parent_id) {
+    Statement(db, "UPDATE cases SET status = 'running', started_ms = ? "
+                  "WHERE id = ? AND status = 'queued'")
+        .bind(now_ms())
+        .bind(*claimed->parent_id)
+        .run();
+  }
   tx.commit();
   return claimed;
 }
@@ -423,7 +517,7 @@ int Store::requeue_running(const std::string& executor) {
   // Taken by this executor (or by a program older than the executor column), held by no
   // scheduler.
   const std::string mine =
-      "SELECT id FROM cases WHERE status = 'running' AND job_id IS NULL AND "
+      "SELECT id FROM cases WHERE status = 'running' AND job_id IS NULL AND children = 0 AND "
       "(executor IS NULL OR executor = ?)";
   Statement(db, ("DELETE FROM samples WHERE case_id IN (" + mine + ")").c_str())
       .bind(executor)
@@ -469,16 +563,18 @@ void Store::finish_case(std::int64_t id, JobStatus status,
 bool Store::purge(std::int64_t id) {
   sqlite3* db = connection();
   WriteTransaction tx(db);
-  Statement s(db,
-              "DELETE FROM cases WHERE id = ? AND status IN ('succeeded', 'failed', "
-              "'cancelled')");
-  s.bind(id).run();
+  Statement unfinished(db,
+                       "SELECT COUNT(*) FROM cases WHERE (id = ?1 OR parent_id = ?1) AND "
+                       "status NOT IN ('succeeded', 'failed', 'cancelled')");
+  unfinished.bind(id);
+  if (!unfinished.step() || unfinished.integer(0) > 0) return false;
+  // Foreign keys cascade, but say it: no orphan rows whatever the pragma.
+  const std::string family = "SELECT id FROM cases WHERE id = ?1 OR parent_id = ?1";
+  Statement(db, ("DELETE FROM samples WHERE case_id IN (" + family + ")").c_str()).bind(id).run();
+  Statement(db, ("DELETE FROM files WHERE case_id IN (" + family + ")").c_str()).bind(id).run();
+  Statement(db, "DELETE FROM cases WHERE parent_id = ?").bind(id).run();
+  Statement(db, "DELETE FROM cases WHERE id = ?").bind(id).run();
   const bool deleted = sqlite3_changes(db) > 0;
-  if (deleted) {
-    // Foreign keys cascade, but say it: no orphan rows whatever the pragma.
-    Statement(db, "DELETE FROM samples WHERE case_id = ?").bind(id).run();
-    Statement(db, "DELETE FROM files WHERE case_id = ?").bind(id).run();
-  }
   tx.commit();
   return deleted;
 }

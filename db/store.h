@@ -57,6 +57,8 @@ struct CaseRecord {
   bool cancel_requested = false;
   std::optional<std::string> executor;  // who took it: "threads", "slurm"; none while queued
   std::optional<std::string> job_id;    // the scheduler's, once submitted
+  std::optional<std::int64_t> parent_id;  // a child: the case it is part of
+  int children = 0;                       // a parent: how many children it has
 };
 
 struct SampleRow {
@@ -87,10 +89,25 @@ class Store {
 
   // The new case, queued, as stored (before any worker can have claimed it).
   CaseRecord insert_case(const NewCase& c);
+  // A parent and its children, queued, in one transaction; the parent as stored. The parent
+  // is never claimed: it runs as its children do, and ends by finish_parent().
+  CaseRecord insert_family(const NewCase& parent, const std::vector<NewCase>& children);
+  // A parent's children, in the order they were given.
+  std::vector<CaseRecord> children_of(std::int64_t parent_id);
+  // Parents not yet finished.
+  std::vector<CaseRecord> unfinished_parents();
+  // A parent (queued or running) -> a finished status.
+  void finish_parent(std::int64_t id, JobStatus status,
+                     const std::optional<std::string>& summary_json,
+                     const std::optional<std::string>& error);
+  // Marks any unfinished case for cancellation (a parent, whatever its children do).
+  bool mark_cancel_requested(std::int64_t id);
   std::optional<CaseRecord> get_case(std::int64_t id);
-  // Newest first; ids below `before_id` when given.
+  // Newest first; ids below `before_id` when given; only the children of `parent_id` when
+  // given.
   std::vector<CaseRecord> list_cases(const std::optional<JobStatus>& status, int limit,
-                                     std::optional<std::int64_t> before_id);
+                                     std::optional<std::int64_t> before_id,
+                                     std::optional<std::int64_t> parent_id = std::nullopt);
   std::map<JobStatus, long> count_by_status();
   long count_with_status(JobStatus status);
 
@@ -121,7 +138,8 @@ class Store {
   void finish_case(std::int64_t id, JobStatus status,
                    const std::optional<std::string>& summary_json,
                    const std::optional<std::string>& error);
-  // Deletes a finished case, its samples and files; false if it is not finished or absent.
+  // Deletes a finished case, its samples and files (and a parent's children with theirs);
+  // false if it (or one of its children) is not finished, or it is absent.
   bool purge(std::int64_t id);
 
   void set_series_header(std::int64_t id, const std::string& header);

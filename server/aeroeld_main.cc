@@ -88,6 +88,7 @@ int main(int argc, char** argv) {
     Dispatcher dispatcher(store, hub, *executor);
     context.room_freed = [&dispatcher] { dispatcher.wake(); };
     CaseService cases(config, store, hub, *executor, dispatcher);
+    context.case_ended = [&cases](std::int64_t id) { cases.case_ended(id); };
 
     HttpSettings http;
     http.gate.limits.max_body_bytes = config.max_body_bytes;
@@ -107,6 +108,7 @@ int main(int argc, char** argv) {
       return 1;
     }
     executor->open();
+    cases.settle_parents();
     dispatcher.start();
 
     std::thread signal_thread([&] {

@@ -7,9 +7,19 @@
 //           ends cancelled when its run stops;
 //           finished -> unchanged.
 //   purge:  finished -> deleted with its samples and files; otherwise refused.
+//
+// A flutter boundary of several Mach numbers is a family: a parent case whose Mach points
+// are child cases in the same queue (flutter_boundary cases of one Mach number each), so
+// that every executor slot (threads, or Slurm jobs) takes a point. The parent is never run:
+// it is running from its first child's claim, its series gets a row per finished point, and
+// it ends when the last child does, with the children's boundary.csv, runs.csv and points
+// gathered into its own (its summary is what `aeroel run` writes for the whole case).
+// Cancelling it cancels its children; a child ended by a crash is re-run alone, finished
+// ones never are, and the parent is settled again at every start.
 #pragma once
 
 #include <cstdint>
+#include <mutex>
 #include <optional>
 
 #include "api/case.h"
@@ -34,7 +44,7 @@ struct Cancellation {
 };
 
 struct Purge {
-  enum class Outcome { NotFound, NotFinished, Purged } outcome = Outcome::NotFound;
+  enum class Outcome { NotFound, NotFinished, PartOfParent, Purged } outcome = Outcome::NotFound;
   db::CaseRecord record;  // NotFinished: the case as it is
 };
 
@@ -46,15 +56,23 @@ class CaseService {
   Submission submit(const api::Case& c);
   Cancellation cancel(std::int64_t id);
   Purge purge(std::int64_t id);
+  // An executor recorded the end of case `id` (any thread).
+  void case_ended(std::int64_t id);
+  // At start-up: every unfinished parent brought up to date with its children.
+  void settle_parents();
 
   const Executor& executor() const { return executor_; }
 
  private:
+  // The parent's series from its finished children, and its end once they all are.
+  void settle(std::int64_t parent_id);
+
   const ServiceConfig& config_;
   db::Store& store_;
   EventHub& hub_;
   Executor& executor_;
   Dispatcher& dispatcher_;
+  std::mutex settle_mutex_;  // two children ending at once settle their parent one by one
 };
 
 }  // namespace aeroel::server

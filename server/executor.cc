@@ -8,6 +8,7 @@ void record_end(ExecutorContext& context, std::int64_t id, db::JobStatus status,
   context.metrics.record_run(std::string(db::name(status)), seconds);
   context.store.finish_case(id, status, summary_json, error);
   context.hub.publish();
+  context.case_ended(id);
 }
 
 }  // namespace aeroel::server

@@ -26,6 +26,8 @@ struct ExecutorContext {
   Metrics& metrics;
   // Called when a case in flight ends, so that the dispatcher claims the next at once.
   std::function<void()> room_freed = [] {};
+  // Called after the end of a case is recorded (a parent case settles its points here).
+  std::function<void(std::int64_t)> case_ended = [](std::int64_t) {};
 };
 
 struct ExecutorReadiness {
@@ -56,7 +58,8 @@ class Executor {
 };
 
 // The end of a case, as every executor records it: the run's metrics first (so whoever sees
-// the case finished also sees it counted), then the store, then the streams.
+// the case finished also sees it counted), then the store, then the streams and the case's
+// parent, if it has one.
 void record_end(ExecutorContext& context, std::int64_t id, db::JobStatus status,
                 double seconds, const std::optional<std::string>& summary_json,
                 const std::optional<std::string>& error);

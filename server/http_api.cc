@@ -91,9 +91,16 @@ Json case_resource(const db::CaseRecord& r, const std::string& executor) {
   c["error"] = r.error ? Json(*r.error) : Json(nullptr);
   c["attempts"] = r.attempts;
   c["cancel_requested"] = r.cancel_requested;
-  c["executor"] = Json{{"kind", r.executor.value_or(executor)}};
-  if (r.executor.value_or(executor) != "threads") {
-    c["executor"]["job_id"] = r.job_id ? Json(*r.job_id) : Json(nullptr);
+  c["parent_id"] = r.parent_id ? Json(*r.parent_id) : Json(nullptr);
+  c["children"] = r.children;
+  if (r.children > 0) {
+    // A parent runs as its children do (case_service.h); it has no executor of its own.
+    c["executor"] = nullptr;
+  } else {
+    c["executor"] = Json{{"kind", r.executor.value_or(executor)}};
+    if (r.executor.value_or(executor) != "threads") {
+      c["executor"]["job_id"] = r.job_id ? Json(*r.job_id) : Json(nullptr);
+    }
   }
   const std::string self = case_path(r.id);
   c["links"] = Json{{"self", self},
@@ -101,6 +108,8 @@ Json case_resource(const db::CaseRecord& r, const std::string& executor) {
                     {"series", self + "/series"},
                     {"events", self + "/events"},
                     {"files", self + "/files"}};
+  if (r.children > 0) c["links"]["children"] = "/v1/cases?parent=" + std::to_string(r.id);
+  if (r.parent_id) c["links"]["parent"] = case_path(*r.parent_id);
   return c;
 }
 
@@ -223,11 +232,17 @@ void list_cases(Service& s, const httplib::Request& req, httplib::Response& res)
     before = parse_id(text);
     if (!before) errors.push_back({"cursor", text, "must be a cursor from next_cursor"});
   }
+  std::optional<std::int64_t> parent;
+  if (req.has_param("parent") && !req.get_param_value("parent").empty()) {
+    const std::string text = req.get_param_value("parent");
+    parent = parse_id(text);
+    if (!parent) errors.push_back({"parent", text, "must be a case id"});
+  }
   if (!errors.empty()) {
     problem(res, 400, "bad-query", "the query parameters break these rules", errors);
     return;
   }
-  const std::vector<db::CaseRecord> records = s.store.list_cases(status, limit, before);
+  const std::vector<db::CaseRecord> records = s.store.list_cases(status, limit, before, parent);
   Json list = Json::array();
   for (const db::CaseRecord& r : records) list.push_back(resource(s, r));
   Json body = Json::object();
@@ -445,6 +460,11 @@ void delete_case(Service& s, const httplib::Request& req, httplib::Response& res
         problem(res, 409, "not-finished",
                 "case " + std::to_string(r->id) + " is " + status_name(purged.record.status) +
                     "; cancel it, then purge");
+        return;
+      case Purge::Outcome::PartOfParent:
+        problem(res, 409, "part-of-parent",
+                "case " + std::to_string(r->id) + " is a point of case " +
+                    std::to_string(*purged.record.parent_id) + "; purge that case");
         return;
       case Purge::Outcome::Purged:
         res.status = 204;

@@ -127,7 +127,15 @@ async function refreshCases() {
 
 async function refreshHealth() {
   const r = await api("/readyz").catch(() => null);
-  $("health").textContent = r && r.status === 200 ? `ready · ${r.body.workers} workers` : "not ready";
+  let text = "not ready";
+  if (r && r.body && r.body.executor === "slurm") {
+    text = r.body.scheduler_reachable
+      ? `${r.status === 200 ? "ready" : "not ready"} · Slurm, ${r.body.jobs_in_flight}/${r.body.max_jobs} jobs`
+      : "not ready · Slurm unreachable";
+  } else if (r && r.status === 200) {
+    text = `ready · ${r.body.workers} workers`;
+  }
+  $("health").textContent = text;
 }
 
 // ------------------------------------------------------------------ live plot
@@ -136,7 +144,8 @@ async function refreshHealth() {
 // lift and moment coefficients, the plunge) when present; the convergence of a steady flow case
 // (residual, on a log scale, and cl against the iteration); the energy balance of a
 // structure case else; a flutter search's or boundary's runs (sigma and frequency against U*,
-// and the runs map of V_f against M).
+// and the runs map of V_f against M); a boundary of several Mach numbers (a parent case, whose
+// series has a row per finished Mach point): V_f against M as the points arrive.
 function chooseColumns(columns) {
   const x = ["t_s", "t", "iteration", "step", "u_star"].find((c) => columns.includes(c));
   const has = (c) => columns.includes(c);
@@ -149,6 +158,8 @@ function chooseColumns(columns) {
     ys = ["growth_rate", "frequency"];
     // A flutter search's or boundary's runs: also where each ran, V_f against M.
     if (has("mach")) ys.push(runsMap);
+  } else if (has("flutter_speed_index")) {
+    ys = [runsMap];
   } else if (has("total_J")) {
     ys = ["total_J", "energy_error_J"].filter(has);
   } else {
@@ -162,6 +173,8 @@ function chooseColumns(columns) {
 // lies between them and fills in as the runs arrive.
 const runsMap = "runs-map";
 let runsMu = null;
+// A parent boundary's points: V_f of each Mach number's lowest flutter crossing.
+const isBoundaryPoints = () => series.points.length > 0 && "flutter_speed_index" in series.points[0].y;
 
 function drawRunsMap(canvas) {
   const { g, width, height } = prepareCanvas(canvas);
@@ -170,9 +183,13 @@ function drawRunsMap(canvas) {
   g.strokeStyle = "#d6dbe1";
   g.strokeRect(left, top, width - left - right, height - top - bottom);
   const root = runsMu ? Math.sqrt(runsMu) : 1;
+  const boundary = isBoundaryPoints();
   const pts = series.points
-    .map((p) => ({ m: p.y.mach, v: p.y.u_star / root, growing: p.y.growth_rate > 0 }))
-    .filter((p) => Number.isFinite(p.m) && Number.isFinite(p.v));
+    .map((p) => boundary
+      ? { m: p.y.mach, v: p.y.flutter_speed_index, growing: true }
+      : { m: p.y.mach, v: p.y.u_star / root, growing: p.y.growth_rate > 0 })
+    .filter((p) => Number.isFinite(p.m) && Number.isFinite(p.v))
+    .sort((a, b) => (boundary ? a.m - b.m : 0));
   if (pts.length === 0) return;
   let m0 = Math.min(...pts.map((p) => p.m)), m1 = Math.max(...pts.map((p) => p.m));
   const v1 = Math.max(...pts.map((p) => p.v)) * 1.05;
@@ -188,6 +205,12 @@ function drawRunsMap(canvas) {
   g.fillText(`M ${niceNumber(m0)}`, left, height - 10);
   const label = `M ${niceNumber(m1)}`;
   g.fillText(label, width - right - g.measureText(label).width, height - 10);
+  if (boundary) {
+    g.strokeStyle = "#d62728";
+    g.beginPath();
+    pts.forEach((p, i) => (i === 0 ? g.moveTo(sx(p.m), sy(p.v)) : g.lineTo(sx(p.m), sy(p.v))));
+    g.stroke();
+  }
   for (const p of pts) {
     g.beginPath();
     g.arc(sx(p.m), sy(p.v), 3, 0, 2 * Math.PI);
@@ -214,7 +237,9 @@ function setupPlots(columns) {
     const canvas = document.createElement("canvas");
     canvas.dataset.column = y;
     const caption = document.createElement("figcaption");
-    caption.textContent = y === runsMap
+    caption.textContent = y === runsMap && columns.includes("flutter_speed_index")
+      ? "flutter boundary: V_f = U*/sqrt(mu) of the lowest flutter crossing against M, a point per finished Mach number"
+      : y === runsMap
       ? "runs: V_f = U*/sqrt(mu) against M; red growing (sigma > 0), blue decaying"
       : `${logColumns.has(y) ? "log10 " : ""}${y} against ${x}`;
     figure.append(canvas, caption);

@@ -22,6 +22,15 @@ target_compile_definitions(service_test PRIVATE AEROELD_BINARY="$<TARGET_FILE:ae
                                                 AEROEL_BINARY="$<TARGET_FILE:aeroel>")
 add_dependencies(service_test aeroeld aeroel)
 
+# A flutter boundary as a parent with its Mach points as child cases (issue 15, item 4).
+aeroel_test(service_family_test service service_family_test.cc
+            LIBS PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
+target_include_directories(service_family_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(service_family_test PRIVATE AEROELD_BINARY="$<TARGET_FILE:aeroeld>"
+                                                       AEROEL_BINARY="$<TARGET_FILE:aeroel>"
+                                                       AEROEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(service_family_test aeroeld aeroel)
+
 add_executable(service_stream_test service_stream_test.cc)
 target_link_libraries(service_stream_test PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json
                                                   GTest::gtest GTest::gtest_main)
@@ -99,7 +108,8 @@ target_link_libraries(slurm_executor_test PRIVATE PkgConfig::HTTPLIB nlohmann_js
                                                   GTest::gtest GTest::gtest_main)
 target_include_directories(slurm_executor_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(slurm_executor_test PRIVATE AEROELD_BINARY="$<TARGET_FILE:aeroeld>"
-                                                       AEROEL_LOCAL_SLURM="${AEROEL_LOCAL_SLURM}")
+                                                       AEROEL_LOCAL_SLURM="${AEROEL_LOCAL_SLURM}"
+                                                       AEROEL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(slurm_executor_test aeroeld aeroel)
 gtest_discover_tests(slurm_executor_test TEST_FILTER "-*TimeLimit*"
                      PROPERTIES LABELS cluster FIXTURES_REQUIRED local_slurm

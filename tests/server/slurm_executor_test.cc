@@ -234,6 +234,30 @@ TEST_F(SlurmExecutorTest, ControllerDownThenBackWhileACaseIsQueued) {
   EXPECT_EQ(get(c, "/readyz").status, 200);
 }
 
+// A flutter boundary's Mach points are separate Slurm jobs (issue 16, item 4); the parent
+// gathers them into what the threads executor's parent holds.
+TEST_F(SlurmExecutorTest, ABoundarysPointsAreSeparateJobs) {
+  std::ifstream in(AEROEL_SOURCE_DIR "/tests/api/small_boundary.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string body = text.str();  // two Mach numbers
+  Daemon slurm(dir_ / "slurm.db", slurm_args());
+  Daemon threads(dir_ / "threads.db");
+  auto cs = slurm.client();
+  auto ct = threads.client();
+  const long s = submit(cs, body), t = submit(ct, body);
+  ASSERT_TRUE(wait_until([&] { return finished(status_of(cs, s)) && finished(status_of(ct, t)); },
+                         std::chrono::seconds(300)));
+  ASSERT_EQ(status_of(cs, s), "succeeded") << case_of(cs, s).dump();
+  const Json points = get(cs, "/v1/cases?parent=" + std::to_string(s)).body["cases"];
+  ASSERT_EQ(points.size(), 2u);
+  EXPECT_NE(points[0]["executor"]["job_id"], points[1]["executor"]["job_id"]);
+  for (const Json& p : points) EXPECT_EQ(p["executor"]["kind"], "slurm");
+  const std::string a = "/v1/cases/" + std::to_string(s), b = "/v1/cases/" + std::to_string(t);
+  EXPECT_EQ(get(cs, a + "/files/boundary.csv").text, get(ct, b + "/files/boundary.csv").text);
+  EXPECT_EQ(comparable_summary(cs, s), comparable_summary(ct, t));
+}
+
 // A job past its time limit (one minute, Slurm's smallest) is killed by Slurm and the case
 // ends failed with TIMEOUT, keeping the rows it computed.
 TEST_F(SlurmExecutorTest, TimeLimitEndsFailedWithTimeout) {

@@ -1,0 +1,202 @@
+// A flutter boundary in the service (issue 15, item 4): a parent case whose Mach points are
+// child cases in the persistent queue, run by the daemon's workers side by side.
+//
+// The case is tests/api/small_boundary.json at three Mach numbers (NACA 0012, 80 x 25 grid,
+// 6 periods of 40 steps per run, 6 runs per point): about 2-3 s of one core per point.
+// What is asserted: the parent's results are `aeroel run`'s for the whole case (the same
+// boundary.csv, the same summary but for the wall time), a row per finished point streams on
+// the parent, a cancel reaches every child, and kill -9 re-runs only the points that were
+// running.
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <set>
+#include <thread>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "tests/server/daemon.h"
+
+namespace aeroel::testing {
+namespace {
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Json three_mach_boundary() {
+  Json c = Json::parse(read_text(AEROEL_SOURCE_DIR "/tests/api/small_boundary.json"));
+  c["boundary"]["machs"] = {0.3, 0.4, 0.5};
+  return c;
+}
+
+class ServiceFamilyTest : public ::testing::Test {
+ protected:
+  void SetUp() override { dir_ = make_temp_dir("aeroeld-family"); }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path db() const { return dir_ / "a.db"; }
+
+  static Json case_of(httplib::Client& c, long id) {
+    return get(c, "/v1/cases/" + std::to_string(id)).body;
+  }
+  static bool finished(const Json& k) {
+    const std::string s = k.value("status", "");
+    return s == "succeeded" || s == "failed" || s == "cancelled";
+  }
+  static std::vector<Json> children(httplib::Client& c, long parent) {
+    const Json list = get(c, "/v1/cases?parent=" + std::to_string(parent)).body;
+    std::vector<Json> out(list["cases"].begin(), list["cases"].end());
+    std::reverse(out.begin(), out.end());  // the list is newest first
+    return out;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(ServiceFamilyTest, ABoundaryRunsAsItsPointsAndGathersThem) {
+  Daemon d(db());
+  auto c = d.client();
+  const Reply posted = post(c, "/v1/cases", three_mach_boundary().dump());
+  ASSERT_EQ(posted.status, 202) << posted.text;
+  const long parent = posted.body["id"];
+  EXPECT_EQ(posted.body["children"], 3);
+  EXPECT_TRUE(posted.body["executor"].is_null());
+  const std::vector<Json> points = children(c, parent);
+  ASSERT_EQ(points.size(), 3u);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    EXPECT_EQ(points[i]["parent_id"], parent);
+    EXPECT_EQ(points[i]["name"], "small-boundary-m" + std::string(i == 0 ? "0.3" : i == 1 ? "0.4" : "0.5"));
+  }
+
+  // The parent's stream: a row per finished point, then done.
+  std::vector<Json> rows;
+  std::string done_status;
+  bool two_at_once = false;
+  std::thread watcher([&] {
+    stream_events(d, parent, "", [&](const Event& e) {
+      if (e.event == "sample") rows.push_back(Json::parse(e.data));
+      if (e.event == "done") {
+        done_status = Json::parse(e.data)["status"];
+        return false;
+      }
+      return true;
+    });
+  });
+  ASSERT_TRUE(wait_until(
+      [&] {
+        int running = 0;
+        for (const Json& k : children(c, parent)) running += k["status"] == "running";
+        two_at_once = two_at_once || running == 2;
+        return finished(case_of(c, parent));
+      },
+      std::chrono::seconds(300)));
+  watcher.join();
+  EXPECT_TRUE(two_at_once) << "the two workers ran two points at once";
+  const Json k = case_of(c, parent);
+  ASSERT_EQ(k["status"], "succeeded") << k.dump();
+  EXPECT_EQ(done_status, "succeeded");
+  ASSERT_EQ(rows.size(), 3u);
+  std::set<double> machs;
+  for (const Json& r : rows) {
+    machs.insert(r["mach"].get<double>());
+    EXPECT_EQ(r["status"], "succeeded");
+    EXPECT_GT(r["flutter_speed_index"].get<double>(), 0.0);
+  }
+  EXPECT_EQ(machs, (std::set<double>{0.3, 0.4, 0.5}));
+
+  // The same answer as the command line's run of the whole case.
+  const fs::path file = dir_ / "case.json";
+  std::ofstream(file) << three_mach_boundary().dump();
+  ASSERT_EQ(std::system((std::string(AEROEL_BINARY) + " run " + file.string() + " --out " +
+                         (dir_ / "cli").string() + " --jobs 2 > /dev/null 2>&1")
+                            .c_str()),
+            0);
+  const std::string url = "/v1/cases/" + std::to_string(parent);
+  EXPECT_EQ(get(c, url + "/files/boundary.csv").text, read_text(dir_ / "cli" / "boundary.csv"));
+  Json service_summary = get(c, url + "/results").body;
+  Json cli_summary = Json::parse(read_text(dir_ / "cli" / "summary.json"));
+  service_summary.erase("wall_time_s");
+  cli_summary.erase("wall_time_s");
+  EXPECT_EQ(service_summary, cli_summary);
+  // runs.csv: the same runs, gathered point by point rather than as the threads made them.
+  auto sorted_lines = [](const std::string& text) {
+    std::vector<std::string> lines;
+    std::stringstream in(text);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    std::sort(lines.begin(), lines.end());
+    return lines;
+  };
+  EXPECT_EQ(sorted_lines(get(c, url + "/files/runs.csv").text),
+            sorted_lines(read_text(dir_ / "cli" / "runs.csv")));
+
+  // A point goes with its parent.
+  EXPECT_EQ(del(c, "/v1/cases/" + std::to_string(points[0]["id"].get<long>()) + "?purge=true").status, 409);
+  EXPECT_EQ(del(c, url + "?purge=true").status, 204);
+  EXPECT_EQ(get(c, "/v1/cases/" + std::to_string(points[0]["id"].get<long>())).status, 404);
+}
+
+TEST_F(ServiceFamilyTest, CancellingTheParentCancelsEveryPoint) {
+  Daemon d(db());
+  auto c = d.client();
+  const long parent = post(c, "/v1/cases", three_mach_boundary().dump()).body["id"];
+  ASSERT_TRUE(wait_until([&] { return case_of(c, parent)["status"] == "running"; }));
+  const Reply r = del(c, "/v1/cases/" + std::to_string(parent));
+  EXPECT_EQ(r.status, 202) << r.text;
+  ASSERT_TRUE(wait_until([&] { return finished(case_of(c, parent)); }, std::chrono::seconds(30)));
+  EXPECT_EQ(case_of(c, parent)["status"], "cancelled");
+  for (const Json& k : children(c, parent)) EXPECT_EQ(k["status"], "cancelled") << k.dump();
+  const Json summary = get(c, "/v1/cases/" + std::to_string(parent) + "/results").body;
+  EXPECT_EQ(summary["status"], "cancelled");
+  EXPECT_EQ(summary["points"].size(), 3u);
+}
+
+// kill -9 once one point has finished: the next daemon re-runs the points that were
+// running, not the finished one, and the parent ends with all three.
+TEST_F(ServiceFamilyTest, KillNineRedoesOnlyTheUnfinishedPoints) {
+  long parent = 0;
+  Json first_done;
+  {
+    Daemon d(db());
+    auto c = d.client();
+    parent = post(c, "/v1/cases", three_mach_boundary().dump()).body["id"];
+    ASSERT_TRUE(wait_until(
+        [&] {
+          for (const Json& k : children(c, parent)) {
+            if (k["status"] == "succeeded") {
+              first_done = k;
+              return true;
+            }
+          }
+          return false;
+        },
+        std::chrono::seconds(300)));
+    d.crash();
+  }
+  Daemon again(db());
+  auto c = again.client();
+  ASSERT_TRUE(wait_until([&] { return finished(case_of(c, parent)); }, std::chrono::seconds(300)));
+  EXPECT_EQ(case_of(c, parent)["status"], "succeeded");
+  int rerun = 0;
+  for (const Json& k : children(c, parent)) {
+    EXPECT_EQ(k["status"], "succeeded") << k.dump();
+    if (k["id"] == first_done["id"]) {
+      EXPECT_EQ(k["attempts"], 1) << "a finished point is never run again";
+      EXPECT_EQ(k["finished"], first_done["finished"]);
+    } else {
+      rerun += k["attempts"].get<int>() == 2;
+    }
+  }
+  EXPECT_GE(rerun, 1) << "the points running at the crash ran again";
+  const Json summary = get(c, "/v1/cases/" + std::to_string(parent) + "/results").body;
+  EXPECT_EQ(summary["points"].size(), 3u);
+  EXPECT_EQ(summary["points_failed"], 0);
+  const std::string series = get(c, "/v1/cases/" + std::to_string(parent) + "/series?format=csv").text;
+  EXPECT_EQ(std::count(series.begin(), series.end(), '\n'), 4) << series;
+}
+
+}  // namespace
+}  // namespace aeroel::testing
