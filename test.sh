@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs every test label (unit, verification,
-# validation, service, benchmark); then the unit and service labels again in the
+# validation, service, benchmark, cluster: a local Slurm the tests start and stop); then
+# the unit and service labels again in the
 # AddressSanitizer + UndefinedBehaviorSanitizer build (scripts/sanitize.sh). Exit status
 # is the first failing ctest's.
 set -euo pipefail

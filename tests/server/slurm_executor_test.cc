@@ -258,6 +258,22 @@ TEST_F(SlurmExecutorTest, ABoundarysPointsAreSeparateJobs) {
   EXPECT_EQ(comparable_summary(cs, s), comparable_summary(ct, t));
 }
 
+// A job that ends without a summary.json (here its aeroel cannot be found on the node) is
+// failed with Slurm's state and the tail of the job's output.
+TEST_F(SlurmExecutorTest, AJobWithoutASummaryFailsWithItsStateAndOutput) {
+  Daemon d(dir_ / "a.db", slurm_args({"--slurm-aeroel", "/nonexistent/aeroel"}));
+  auto c = d.client();
+  const long id = submit(c, slow_case(0.2, 5, "no-program"));
+  ASSERT_TRUE(wait_until([&] { return finished(status_of(c, id)); }, std::chrono::seconds(60)));
+  const Json k = case_of(c, id);
+  EXPECT_EQ(k["status"], "failed") << k.dump();
+  const std::string error = k["error"];
+  EXPECT_NE(error.find("ended FAILED"), std::string::npos) << error;
+  EXPECT_NE(error.find("without a summary.json"), std::string::npos) << error;
+  EXPECT_NE(error.find("/nonexistent/aeroel"), std::string::npos) << "the output's tail: " << error;
+  std::cout << "error: " << error << "\n";
+}
+
 // A job past its time limit (one minute, Slurm's smallest) is killed by Slurm and the case
 // ends failed with TIMEOUT, keeping the rows it computed.
 TEST_F(SlurmExecutorTest, TimeLimitEndsFailedWithTimeout) {
