@@ -16,12 +16,13 @@ COPY scripts/install-deps.sh scripts/install-deps.sh
 RUN scripts/install-deps.sh && rm -rf /var/lib/apt/lists/*
 COPY . .
 # Every test but the benchmarks, whose wall-time budgets measure the build machine rather
-# than the image. CTEST_EXCLUDE (a ctest -E regex) leaves tests out (none needs ../shared,
-# which lies outside the build context).
+# than the image, and the cluster tests, which start a Slurm (root daemons, ports) that has
+# no place in an image build. CTEST_EXCLUDE (a ctest -E regex) leaves tests out (none needs
+# ../shared, which lies outside the build context).
 ARG CTEST_EXCLUDE=""
 RUN scripts/build.sh \
     && cd build \
-    && ctest --output-on-failure -j "$(nproc)" -LE benchmark --timeout 600 \
+    && ctest --output-on-failure -j "$(nproc)" -LE "benchmark|cluster" --timeout 600 \
        ${CTEST_EXCLUDE:+-E "$CTEST_EXCLUDE"}
 
 FROM debian:bookworm AS runtime

@@ -7,9 +7,13 @@ set -euo pipefail
 # chromium is the headless browser of the web page test. slurmctld, slurmd, slurm-client
 # and munge are the single-node Slurm of the cluster tests (scripts/local-slurm.sh) and the
 # client commands of aeroeld's Slurm executor (sbatch, squeue, scancel, scontrol).
+# libjs-dygraphs is the web page's charting library (compiled into the daemon);
+# python3-matplotlib draws the scripts' and the Python client's figures; python3-venv and
+# python3-setuptools install the Python client as a package without a download.
 packages=(g++ make cmake pkg-config libeigen3-dev libcpp-httplib-dev nlohmann-json3-dev
           libsqlite3-dev libgtest-dev python3 chromium
-          slurmctld slurmd slurm-client munge)
+          slurmctld slurmd slurm-client munge
+          libjs-dygraphs python3-matplotlib python3-venv python3-setuptools)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -25,6 +25,18 @@ file(READ ${CMAKE_CURRENT_SOURCE_DIR}/web/index.html AEROEL_INDEX_HTML)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/web/app.js AEROEL_APP_JS)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/web/style.css AEROEL_STYLE_CSS)
 file(READ ${PROJECT_SOURCE_DIR}/api/openapi.json AEROEL_OPENAPI_JSON)
+# The page's charting library: Debian's libjs-dygraphs (scripts/install-deps.sh), compiled in
+# as well, so that the page works offline and in the container image. Its source-map comment
+# is dropped (the map is not served).
+find_file(AEROEL_DYGRAPH_JS dygraph.min.js PATHS /usr/share/javascript/dygraphs NO_DEFAULT_PATH
+          REQUIRED)
+find_file(AEROEL_DYGRAPH_CSS dygraph.min.css PATHS /usr/share/javascript/dygraphs NO_DEFAULT_PATH
+          REQUIRED)
+file(READ ${AEROEL_DYGRAPH_JS} AEROEL_DYGRAPH_JS_TEXT)
+file(READ ${AEROEL_DYGRAPH_CSS} AEROEL_DYGRAPH_CSS_TEXT)
+string(REGEX REPLACE "//# sourceMappingURL=[^\n]*" "" AEROEL_DYGRAPH_JS_TEXT "${AEROEL_DYGRAPH_JS_TEXT}")
+string(REGEX REPLACE "/\\*# sourceMappingURL=[^*]*\\*/" "" AEROEL_DYGRAPH_CSS_TEXT "${AEROEL_DYGRAPH_CSS_TEXT}")
+list(APPEND AEROEL_ASSETS ${AEROEL_DYGRAPH_JS} ${AEROEL_DYGRAPH_CSS})
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${AEROEL_ASSETS})
 configure_file(web_assets.cc.in ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cc @ONLY)
 

@@ -685,6 +685,12 @@ void install_api(httplib::Server& server, Service& s) {
   server.Get("/style.css", [&s](const httplib::Request&, httplib::Response& res) {
     serve_asset(s, res, "style.css", style_css(), "text/css; charset=utf-8");
   });
+  server.Get("/dygraph.js", [](const httplib::Request&, httplib::Response& res) {
+    res.set_content(std::string(dygraph_js()), "text/javascript; charset=utf-8");
+  });
+  server.Get("/dygraph.css", [](const httplib::Request&, httplib::Response& res) {
+    res.set_content(std::string(dygraph_css()), "text/css; charset=utf-8");
+  });
 
   server.Get("/healthz", [](const httplib::Request&, httplib::Response& res) {
     reply_json(res, 200, Json{{"status", "ok"}});

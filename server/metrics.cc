@@ -67,7 +67,8 @@ std::string route_of(const std::string& path) {
   if (p.size() == 3 && p[0] == "v1" && p[1] == "presets") return "/v1/presets/{name}";
   static const char* const known[] = {"/",         "/healthz",     "/readyz",  "/metrics",
                                       "/v1/cases", "/v1/presets",  "/v1/schema",
-                                      "/v1/openapi.json", "/app.js", "/style.css"};
+                                      "/v1/openapi.json", "/app.js", "/style.css",
+                                      "/dygraph.js", "/dygraph.css"};
   for (const char* k : known) {
     if (path == k) return k;
   }

@@ -88,6 +88,18 @@ fs::path SlurmExecutor::case_dir(std::int64_t id) const {
 
 void SlurmExecutor::open() {
   fs::create_directories(settings_.workdir);
+  // Case directories are named by case id, which only the database makes unique: a work
+  // directory serves one database, or a second daemon would take the first's jobs for its own.
+  const fs::path owner = settings_.workdir / "aeroeld-database";
+  const std::string database = fs::absolute(context_.store.path()).string();
+  const std::string recorded = trimmed(read_file(owner));
+  if (recorded.empty()) {
+    write_file(owner, database + "\n");
+  } else if (recorded != database) {
+    throw std::runtime_error("the Slurm work directory " + settings_.workdir.string() +
+                             " belongs to the database " + recorded +
+                             "; give this daemon a work directory of its own");
+  }
   // Cases the threads executor ran died with its process.
   const int requeued = context_.store.requeue_running("threads");
   if (requeued > 0) {

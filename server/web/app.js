@@ -139,6 +139,27 @@ async function refreshHealth() {
 }
 
 // ------------------------------------------------------------------ live plot
+//
+// The plots are dygraphs (Debian's libjs-dygraphs, compiled into the daemon and served at
+// /dygraph.js): drag to zoom, shift-drag to pan, double-click to zoom out; the legend shows
+// the values under the pointer. One chart per column, each growing as samples arrive.
+
+// Axis and legend labels, with units; the nondimensional time is t a_inf / c.
+const columnLabels = {
+  t: "t (c/a∞)", t_s: "t (s)", iteration: "iteration", step: "step", u_star: "U*",
+  alpha_deg: "α (deg)", alpha: "α (rad)", h_over_c: "h/c", h: "h (c)", cl: "C_l", cm: "C_m",
+  residual: "density residual", growth_rate: "σ (per c/a∞)", frequency: "ω (rad per c/a∞)",
+  mach: "M", flutter_speed_index: "V_f = U*/√μ", total_J: "total energy (J)",
+  energy_error_J: "energy error (J)", kinetic_J: "kinetic energy (J)", strain_J: "strain energy (J)",
+};
+const unitSuffixes = [["_J", "J"], ["_s", "s"], ["_m", "m"], ["_rad", "rad"], ["_deg", "deg"], ["_N", "N"]];
+function columnLabel(c) {
+  if (columnLabels[c]) return columnLabels[c];
+  for (const [suffix, unit] of unitSuffixes) {
+    if (c.endsWith(suffix)) return `${c.slice(0, -suffix.length)} (${unit})`;
+  }
+  return c;
+}
 
 // Which columns to draw, from what the series has: a moving airfoil's history (alpha, the
 // lift and moment coefficients, the plunge) when present; the convergence of a steady flow case
@@ -159,7 +180,7 @@ function chooseColumns(columns) {
     // A flutter search's or boundary's runs: also where each ran, V_f against M.
     if (has("mach")) ys.push(runsMap);
   } else if (has("flutter_speed_index")) {
-    ys = [runsMap];
+    ys = [boundaryMap];
   } else if (has("total_J")) {
     ys = ["total_J", "energy_error_J"].filter(has);
   } else {
@@ -168,81 +189,78 @@ function chooseColumns(columns) {
   return { x, ys };
 }
 
-// The runs of a flutter search or boundary as points in the (M, V_f) plane, V_f = U*/sqrt(mu)
-// with mu from the case: red where sigma > 0 (growing), blue where it decays. The boundary
-// lies between them and fills in as the runs arrive.
+// The runs of a flutter search or boundary in the (M, V_f) plane, V_f = U*/sqrt(mu) with mu
+// from the case: red where sigma > 0 (growing), blue where it decays; the boundary lies
+// between them and fills in as the runs arrive. A parent boundary's points: V_f of each Mach
+// number's lowest flutter crossing, joined in Mach order.
 const runsMap = "runs-map";
+const boundaryMap = "boundary-map";
 let runsMu = null;
-// A parent boundary's points: V_f of each Mach number's lowest flutter crossing.
-const isBoundaryPoints = () => series.points.length > 0 && "flutter_speed_index" in series.points[0].y;
+const logColumns = new Set(["residual"]);
+const charts = new Map();  // column -> Dygraph
 
-function drawRunsMap(canvas) {
-  const { g, width, height } = prepareCanvas(canvas);
-  g.clearRect(0, 0, width, height);
-  const left = 70, right = 10, top = 10, bottom = 28;
-  g.strokeStyle = "#d6dbe1";
-  g.strokeRect(left, top, width - left - right, height - top - bottom);
-  const root = runsMu ? Math.sqrt(runsMu) : 1;
-  const boundary = isBoundaryPoints();
-  const pts = series.points
-    .map((p) => boundary
-      ? { m: p.y.mach, v: p.y.flutter_speed_index, growing: true }
-      : { m: p.y.mach, v: p.y.u_star / root, growing: p.y.growth_rate > 0 })
-    .filter((p) => Number.isFinite(p.m) && Number.isFinite(p.v))
-    .sort((a, b) => (boundary ? a.m - b.m : 0));
-  if (pts.length === 0) return;
-  let m0 = Math.min(...pts.map((p) => p.m)), m1 = Math.max(...pts.map((p) => p.m));
-  const v1 = Math.max(...pts.map((p) => p.v)) * 1.05;
-  const pad = Math.max(0.01, 0.05 * (m1 - m0));
-  m0 -= pad;
-  m1 += pad;
-  const sx = (m) => left + (m - m0) / (m1 - m0) * (width - left - right);
-  const sy = (v) => top + (1 - v / v1) * (height - top - bottom);
-  g.fillStyle = "#6b7480";
-  g.font = "11px system-ui, sans-serif";
-  g.fillText(niceNumber(v1), 4, top + 10);
-  g.fillText("0", 4, height - bottom);
-  g.fillText(`M ${niceNumber(m0)}`, left, height - 10);
-  const label = `M ${niceNumber(m1)}`;
-  g.fillText(label, width - right - g.measureText(label).width, height - 10);
-  if (boundary) {
-    g.strokeStyle = "#d62728";
-    g.beginPath();
-    pts.forEach((p, i) => (i === 0 ? g.moveTo(sx(p.m), sy(p.v)) : g.lineTo(sx(p.m), sy(p.v))));
-    g.stroke();
+function chartRows(column) {
+  const finite = (v) => typeof v === "number" && Number.isFinite(v);
+  if (column === runsMap) {
+    const root = runsMu ? Math.sqrt(runsMu) : 1;
+    return series.points
+      .filter((p) => finite(p.y.mach) && finite(p.y.u_star))
+      .map((p) => [p.y.mach, p.y.growth_rate > 0 ? p.y.u_star / root : null,
+                   p.y.growth_rate > 0 ? null : p.y.u_star / root])
+      .sort((a, b) => a[0] - b[0]);
   }
-  for (const p of pts) {
-    g.beginPath();
-    g.arc(sx(p.m), sy(p.v), 3, 0, 2 * Math.PI);
-    if (p.growing) {
-      g.fillStyle = "#d62728";
-      g.fill();
-    } else {
-      g.strokeStyle = "#1f6feb";
-      g.stroke();
-    }
+  if (column === boundaryMap) {
+    return series.points
+      .filter((p) => finite(p.y.mach) && finite(p.y.flutter_speed_index))
+      .map((p) => [p.y.mach, p.y.flutter_speed_index])
+      .sort((a, b) => a[0] - b[0]);
   }
+  const rows = series.points
+    .filter((p) => finite(p.x) && finite(p.y[column]) && (!logColumns.has(column) || p.y[column] > 0))
+    .map((p) => [p.x, p.y[column]]);
+  // The runs of a search come in the order they were made, not along U*.
+  if (series.x === "u_star") rows.sort((a, b) => a[0] - b[0]);
+  return rows;
 }
 
-// Residuals span orders of magnitude: they are drawn as log10.
-const logColumns = new Set(["residual"]);
+function chartOptions(column) {
+  const common = { legend: "always", labelsSeparateLines: false, animatedZooms: false,
+                   axisLabelWidth: 64, xLabelHeight: 16, yLabelWidth: 16, height: 240 };
+  if (column === runsMap) {
+    return { ...common, labels: ["M", "growing (σ > 0): V_f", "decaying: V_f"], xlabel: "M",
+             ylabel: "V_f = U*/√μ", drawPoints: true, strokeWidth: 0, pointSize: 3,
+             colors: ["#d62728", "#1f6feb"] };
+  }
+  if (column === boundaryMap) {
+    return { ...common, labels: ["M", "V_f (lowest flutter crossing)"], xlabel: "M",
+             ylabel: "V_f = U*/√μ", drawPoints: true, pointSize: 4, strokeWidth: 1.5,
+             colors: ["#d62728"] };
+  }
+  const scatter = series.x === "u_star";
+  return { ...common, labels: [columnLabel(series.x), columnLabel(column)], xlabel: columnLabel(series.x),
+           ylabel: columnLabel(column), logscale: logColumns.has(column), drawPoints: scatter,
+           strokeWidth: scatter ? 0 : 1.5, pointSize: scatter ? 3 : 1, colors: ["#1f6feb"] };
+}
 
 function setupPlots(columns) {
   const { x, ys } = chooseColumns(columns);
   series = { x, ys, points: [] };
+  charts.clear();
   const plots = $("plots");
   plots.replaceChildren();
   for (const y of ys) {
     const figure = document.createElement("figure");
-    const canvas = document.createElement("canvas");
-    canvas.dataset.column = y;
+    const chart = document.createElement("div");
+    chart.className = "chart";
+    chart.dataset.column = y;
     const caption = document.createElement("figcaption");
-    caption.textContent = y === runsMap && columns.includes("flutter_speed_index")
-      ? "flutter boundary: V_f = U*/sqrt(mu) of the lowest flutter crossing against M, a point per finished Mach number"
+    caption.textContent = y === boundaryMap
+      ? "flutter boundary: V_f of the lowest flutter crossing against M, a point per finished Mach number"
       : y === runsMap
-      ? "runs: V_f = U*/sqrt(mu) against M; red growing (sigma > 0), blue decaying"
-      : `${logColumns.has(y) ? "log10 " : ""}${y} against ${x}`;
-    figure.append(canvas, caption);
+      ? "runs: V_f = U*/√μ against M; red growing (σ > 0), blue decaying"
+      : `${columnLabel(y)} against ${columnLabel(x)}${logColumns.has(y) ? ", log scale" : ""}` +
+        " · drag to zoom, shift-drag to pan, double-click to reset";
+    figure.append(chart, caption);
     plots.appendChild(figure);
   }
 }
@@ -264,51 +282,17 @@ function prepareCanvas(canvas) {
   return { g, width, height };
 }
 
-function drawPlot(canvas, column) {
-  if (column === runsMap) return drawRunsMap(canvas);
-  const { g, width, height } = prepareCanvas(canvas);
-  g.clearRect(0, 0, width, height);
-  const value = logColumns.has(column) ? (p) => Math.log10(p.y[column]) : (p) => p.y[column];
-  const pts = series.points.filter((p) => Number.isFinite(value(p)));
-  const left = 70, right = 10, top = 10, bottom = 28;
-  g.strokeStyle = "#d6dbe1";
-  g.strokeRect(left, top, width - left - right, height - top - bottom);
-  if (pts.length === 0) return;
-  let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
-  for (const p of pts) {
-    x0 = Math.min(x0, p.x); x1 = Math.max(x1, p.x);
-    y0 = Math.min(y0, value(p)); y1 = Math.max(y1, value(p));
-  }
-  if (x1 === x0) x1 = x0 + 1;
-  if (y1 === y0) { const pad = Math.abs(y0) * 1e-6 || 1e-12; y0 -= pad; y1 += pad; }
-  const sx = (v) => left + (v - x0) / (x1 - x0) * (width - left - right);
-  const sy = (v) => top + (1 - (v - y0) / (y1 - y0)) * (height - top - bottom);
-  g.fillStyle = "#6b7480";
-  g.font = "11px system-ui, sans-serif";
-  g.fillText(niceNumber(y1), 4, top + 10);
-  g.fillText(niceNumber(y0), 4, height - bottom);
-  g.fillText(niceNumber(x0), left, height - 10);
-  const label = niceNumber(x1);
-  g.fillText(label, width - right - g.measureText(label).width, height - 10);
-  g.strokeStyle = "#1f6feb";
-  g.lineWidth = 1.5;
-  if (series.x === "u_star") {
-    // The runs of a search or boundary come in the order they were made, not along U*: dots.
-    for (const p of pts) {
-      g.beginPath();
-      g.arc(sx(p.x), sy(value(p)), 2.5, 0, 2 * Math.PI);
-      g.stroke();
-    }
-    return;
-  }
-  g.beginPath();
-  pts.forEach((p, i) => (i === 0 ? g.moveTo(sx(p.x), sy(value(p))) : g.lineTo(sx(p.x), sy(value(p)))));
-  g.stroke();
-}
-
 function drawAll() {
   if (redraw && series) {
-    for (const canvas of $("plots").querySelectorAll("canvas[data-column]")) drawPlot(canvas, canvas.dataset.column);
+    for (const div of $("plots").querySelectorAll("div.chart[data-column]")) {
+      const column = div.dataset.column;
+      const rows = chartRows(column);
+      if (rows.length === 0) continue;
+      const chart = charts.get(column);
+      // A new file keeps the user's zoom (dygraphs keeps its date window and value range).
+      if (chart) chart.updateOptions({ file: rows });
+      else charts.set(column, new Dygraph(div, rows, chartOptions(column)));
+    }
     $("plots").dataset.points = String(series.points.length);
     redraw = false;
   }
@@ -407,6 +391,7 @@ function watch(id) {
   selected = id;
   series = null;
   runsMu = null;
+  charts.clear();
   $("plots").replaceChildren();
   $("plots").dataset.points = "0";
   $("watch-id").textContent = String(id);

@@ -53,7 +53,8 @@ if(Python3_Interpreter_FOUND)
   # over the DevTools pipe; the screenshot is a test artifact in the build tree.
   add_test(NAME WebPage
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/web_page_test.py
-                   $<TARGET_FILE:aeroeld> ${CMAKE_BINARY_DIR}/artifacts/web-page.png)
+                   $<TARGET_FILE:aeroeld> ${CMAKE_BINARY_DIR}/artifacts/web-page.png
+                   ${PROJECT_SOURCE_DIR}/tests/api/small_boundary.json)
   set_tests_properties(WebPage PROPERTIES LABELS service TIMEOUT 300)
 endif()
 

@@ -274,6 +274,30 @@ TEST_F(SlurmExecutorTest, AJobWithoutASummaryFailsWithItsStateAndOutput) {
   std::cout << "error: " << error << "\n";
 }
 
+// A submission Slurm refuses (a partition it does not have) fails the case with sbatch's
+// own words rather than retrying it for ever.
+TEST_F(SlurmExecutorTest, ARefusedSubmissionFailsWithSbatchsMessage) {
+  Daemon d(dir_ / "a.db", slurm_args({"--slurm-partition", "no-such-partition"}));
+  auto c = d.client();
+  const long id = submit(c, slow_case(0.2, 5, "refused"));
+  ASSERT_TRUE(wait_until([&] { return finished(status_of(c, id)); }, std::chrono::seconds(60)));
+  const Json k = case_of(c, id);
+  EXPECT_EQ(k["status"], "failed") << k.dump();
+  const std::string error = k["error"];
+  EXPECT_EQ(error.rfind("sbatch refused the job: ", 0), 0u) << error;
+  EXPECT_NE(error.find("partition"), std::string::npos) << error;
+  EXPECT_EQ(get(c, "/readyz").status, 200) << "a refused job is not an unreachable scheduler";
+}
+
+// A work directory serves one database: case directories are named by case id.
+TEST_F(SlurmExecutorTest, AWorkDirectoryServesOneDatabase) {
+  { Daemon first(dir_ / "a.db", slurm_args()); }
+  EXPECT_THROW(Daemon second(dir_ / "b.db", slurm_args()), std::runtime_error);
+  Daemon again(dir_ / "a.db", slurm_args());  // its own database: fine
+  auto c = again.client();
+  EXPECT_EQ(get(c, "/readyz").status, 200);
+}
+
 // A job past its time limit (one minute, Slurm's smallest) is killed by Slurm and the case
 // ends failed with TIMEOUT, keeping the rows it computed.
 TEST_F(SlurmExecutorTest, TimeLimitEndsFailedWithTimeout) {

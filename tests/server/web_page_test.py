@@ -6,11 +6,15 @@ Chromium is driven over the DevTools protocol on a pipe (--remote-debugging-pipe
 messages separated by NUL on file descriptors 3 and 4), so the test needs nothing beyond
 Python's standard library and the chromium package.
 
-Usage: web_page_test.py AEROELD_BINARY SCREENSHOT.png"""
+It also hovers over a chart (its legend must show the value under the pointer) and watches
+a flutter boundary of three Mach numbers fill in its V_f(M) chart point by point.
+
+Usage: web_page_test.py AEROELD_BINARY SCREENSHOT.png BOUNDARY_CASE.json"""
 
 import base64
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -18,7 +22,7 @@ import tempfile
 import time
 import urllib.request
 
-DAEMON, SCREENSHOT = sys.argv[1], sys.argv[2]
+DAEMON, SCREENSHOT, BOUNDARY_CASE = sys.argv[1], sys.argv[2], sys.argv[3]
 CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
 # cantilever-gravity with 50 elements: about 1.2 ms a step here, so 3000 steps run ~4 s,
 # and the plot gains a point every 10 steps: 301 in all.
@@ -141,8 +145,16 @@ def main():
             time.sleep(0.1)
 
         wait_for("document.getElementById('watch-status').textContent === 'succeeded'", "the done event")
-        canvases = js("document.querySelectorAll('#plots canvas').length")
-        columns = js("[...document.querySelectorAll('#plots canvas')].map(c => c.dataset.column)")
+        canvases = js("document.querySelectorAll('#plots div.chart').length")
+        columns = js("[...document.querySelectorAll('#plots div.chart')].map(c => c.dataset.column)")
+        # Hover: the pointer over the middle of the first chart makes its legend show the
+        # value there (a number beside the column's label, with its unit).
+        box = js("(() => { const r = document.querySelector('#plots div.chart').getBoundingClientRect();"
+                 " return [r.x + r.width / 2, r.y + r.height / 2]; })()")
+        browser.call("Input.dispatchMouseEvent", {"type": "mouseMoved", "x": box[0] - 5, "y": box[1]}, session)
+        browser.call("Input.dispatchMouseEvent", {"type": "mouseMoved", "x": box[0], "y": box[1]}, session)
+        time.sleep(0.3)
+        legend = js("(document.querySelector('#plots div.chart .dygraph-legend') || {}).textContent || ''")
         shot = browser.call("Page.captureScreenshot", {"format": "png"}, session)
         with open(SCREENSHOT, "wb") as f:
             f.write(base64.b64decode(shot["data"]))
@@ -151,7 +163,7 @@ def main():
         growth = sum(1 for a, b in zip(running, running[1:]) if b > a)
         print(f"case {case_id}: {len(readings)} readings, {len(running)} while running, "
               f"points while running {running[:1]}..{running[-1:]}, grew {growth} times; "
-              f"final {readings[-1]}; plots {columns}; screenshot {SCREENSHOT}")
+              f"final {readings[-1]}; plots {columns}; legend on hover '{legend}'; screenshot {SCREENSHOT}")
         failures = []
         if readings[-1] != (EXPECTED_POINTS, "succeeded"):
             failures.append(f"final reading {readings[-1]}, expected ({EXPECTED_POINTS}, 'succeeded')")
@@ -162,6 +174,8 @@ def main():
             failures.append("the number of points went down")
         if columns != ["total_J", "energy_error_J"] or canvases != 2:
             failures.append(f"plotted {columns}, expected total_J and energy_error_J")
+        if not re.search(r"total energy \(J\): ?-?[0-9]", legend):
+            failures.append(f"hovering shows no value: legend '{legend}'")
         if os.path.getsize(SCREENSHOT) < 10000:
             failures.append("the screenshot is suspiciously small")
 
@@ -189,6 +203,37 @@ def main():
         for name in ("skin.csv", "skin.vtp", "flow.vts", "summary.json"):
             if name not in file_links:
                 failures.append(f"no link to {name}")
+
+        # A flutter boundary of three Mach numbers: a parent whose points arrive one by one;
+        # the page draws V_f against M as they do.
+        boundary = json.load(open(BOUNDARY_CASE))
+        boundary["boundary"]["machs"] = [0.3, 0.4, 0.5]
+        js("document.getElementById('case-json').value = " + json.dumps(json.dumps(boundary)))
+        js("document.getElementById('submit-json').click()")
+        wait_for(f"/^\\d+$/.test(document.getElementById('watch-id').textContent) && "
+                 f"Number(document.getElementById('watch-id').textContent) > {case_id + 1}",
+                 "the watched boundary")
+        boundary_counts = []
+        deadline = time.monotonic() + TIMEOUT_S
+        while time.monotonic() < deadline:
+            n = int(js("document.getElementById('plots').dataset.points"))
+            if not boundary_counts or n != boundary_counts[-1]:
+                boundary_counts.append(n)
+            if js("document.getElementById('watch-status').textContent") == "succeeded" and n == 3:
+                break
+            time.sleep(0.1)
+        boundary_columns = js("[...document.querySelectorAll('#plots div.chart')].map(c => c.dataset.column)")
+        boundary_legend = js("(document.querySelector('#plots div.chart .dygraph-legend') || {}).textContent || ''")
+        shot = browser.call("Page.captureScreenshot", {"format": "png"}, session)
+        boundary_shot = SCREENSHOT.replace(".png", "-boundary.png")
+        with open(boundary_shot, "wb") as f:
+            f.write(base64.b64decode(shot["data"]))
+        print(f"boundary: points on the page {boundary_counts}; plots {boundary_columns}; "
+              f"legend '{boundary_legend}'; screenshot {boundary_shot}")
+        if boundary_columns != ["boundary-map"]:
+            failures.append(f"the boundary plotted {boundary_columns}, expected its V_f(M) chart")
+        if boundary_counts[-1:] != [3] or len([n for n in boundary_counts if 0 < n < 3]) < 1:
+            failures.append(f"the boundary's points did not arrive one by one: {boundary_counts}")
         for f in failures:
             print("FAIL:", f)
         return 1 if failures else 0
