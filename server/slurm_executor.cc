@@ -29,7 +29,7 @@ void write_file(const fs::path& path, const std::string& text) {
   if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 
-std::string trimmed(std::string text) {
+std::string without_trailing_space(std::string text) {
   while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
   return text;
 }
@@ -45,7 +45,7 @@ std::string output_tail(const fs::path& file) {
   in.seekg(start);
   std::string text(static_cast<std::size_t>(size - start), '\0');
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text = trimmed(text);
+  text = without_trailing_space(text);
   if (text.empty()) return "(its output is empty)";
   std::size_t cut = text.size();
   for (int lines = 0; lines < kTailLines && cut != std::string::npos && cut > 0; ++lines) {
@@ -92,7 +92,7 @@ void SlurmExecutor::open() {
   // directory serves one database, or a second daemon would take the first's jobs for its own.
   const fs::path owner = settings_.workdir / "aeroeld-database";
   const std::string database = fs::absolute(context_.store.path()).string();
-  const std::string recorded = trimmed(read_file(owner));
+  const std::string recorded = without_trailing_space(read_file(owner));
   if (recorded.empty()) {
     write_file(owner, database + "\n");
   } else if (recorded != database) {
@@ -191,8 +191,9 @@ void SlurmExecutor::set_reachable(const std::string& error) {
     std::lock_guard lock(mutex_);
     const bool was = reachable_.load();
     if (was && !error.empty()) std::cerr << "aeroeld: Slurm unreachable: " << error << "\n";
-    if (!was && error.empty() && thread_.joinable()) std::cerr << "aeroeld: Slurm answers again\n";
+    if (!was && error.empty() && asked_) std::cerr << "aeroeld: Slurm answers again\n";
     came_back = !was && error.empty();
+    asked_ = true;
     scheduler_error_ = error;
     reachable_ = error.empty();
   }
@@ -239,7 +240,22 @@ void SlurmExecutor::poll_once() {
     for (auto& [id, job] : jobs_) follow(job);
     return;
   }
-  for (const db::CaseRecord& r : submissions) submit(r);
+  for (const db::CaseRecord& r : submissions) {
+    try {
+      submit(r);
+    } catch (const std::exception& e) {
+      // A directory that cannot be written, a store error: the case goes back to the queue
+      // rather than stay claimed by nobody.
+      std::cerr << "aeroeld: case " << r.id << " cannot be submitted: " << e.what() << "\n";
+      if (!jobs_.count(r.id)) {
+        try {
+          context_.store.requeue(r.id);
+        } catch (const std::exception&) {
+        }
+        --in_flight_;
+      }
+    }
+  }
   for (const std::int64_t id : cancels) {
     const auto found = jobs_.find(id);
     if (found == jobs_.end() || found->second.cancel_sent) continue;
@@ -301,7 +317,7 @@ void SlurmExecutor::submit(const db::CaseRecord& record) {
   // A daemon that died between sbatch and recording the job id left the directory: the job
   // wrote its id there once it started, and Slurm knows it by name while it is pending.
   if (fs::exists(dir)) {
-    std::string found = trimmed(read_file(dir / "job_id"));
+    std::string found = without_trailing_space(read_file(dir / "job_id"));
     if (found.empty()) {
       std::string error;
       if (const auto id = slurm_.find(job_name(record.id), dir, error)) {

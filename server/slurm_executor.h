@@ -90,6 +90,7 @@ class SlurmExecutor : public Executor {
   std::condition_variable changed_;
   bool stopping_ = false;
   bool woken_ = false;
+  bool asked_ = false;  // Slurm was asked once: a later answer after silence is news
   std::string scheduler_error_;
   std::deque<db::CaseRecord> to_submit_;
   std::set<std::int64_t> to_cancel_;

@@ -99,7 +99,8 @@ async function refreshCases() {
     tr.dataset.id = c.id;
     if (c.id === selected) tr.className = "selected";
     cell(tr, String(c.id));
-    cell(tr, c.name);
+    // A point of a boundary under its parent (listed newest first, so just above it).
+    cell(tr, c.parent_id ? `↳ ${c.name}` : c.name);
     cell(tr, c.kind);
     const status = cell(tr, c.status);
     status.className = `status ${c.status}`;
@@ -225,7 +226,8 @@ function chartRows(column) {
 
 function chartOptions(column) {
   const common = { legend: "always", labelsSeparateLines: false, animatedZooms: false,
-                   axisLabelWidth: 64, xLabelHeight: 16, yLabelWidth: 16, height: 240 };
+                   xLabelHeight: 16, yLabelWidth: 16, height: 240, xRangePad: 8, yRangePad: 8,
+                   axes: { y: { axisLabelWidth: 80 } } };
   if (column === runsMap) {
     return { ...common, labels: ["M", "growing (σ > 0): V_f", "decaying: V_f"], xlabel: "M",
              ylabel: "V_f = U*/√μ", drawPoints: true, strokeWidth: 0, pointSize: 3,

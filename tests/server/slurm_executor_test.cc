@@ -299,18 +299,30 @@ TEST_F(SlurmExecutorTest, AWorkDirectoryServesOneDatabase) {
 }
 
 // A job past its time limit (one minute, Slurm's smallest) is killed by Slurm and the case
-// ends failed with TIMEOUT, keeping the rows it computed.
+// ends failed with TIMEOUT, keeping the rows it wrote. The job's program is a stand-in that
+// writes a series row as `aeroel run --series-steps` does and then waits: what is tested is
+// the executor's reading of Slurm's TIMEOUT, and a real run would spend a core for a minute
+// to show it (that aeroel keeps its rows at SIGTERM, Slurm's first signal, is what
+// CancelLandsWithinTwoSeconds shows).
 TEST_F(SlurmExecutorTest, TimeLimitEndsFailedWithTimeout) {
-  Daemon d(dir_ / "a.db", slurm_args({"--slurm-time-limit", "1"}));
+  const fs::path program = dir_ / "waits-past-its-limit";
+  std::ofstream(program) << "#!/bin/sh\n"
+                            "# run case.json --out out --series-steps, as aeroel is called\n"
+                            "mkdir -p out\n"
+                            "printf 'step,t_s,x_m\\n0,0,1\\n' > out/series.csv\n"
+                            "exec sleep 600\n";
+  fs::permissions(program, fs::perms::owner_all);
+  Daemon d(dir_ / "a.db",
+           slurm_args({"--slurm-time-limit", "1", "--slurm-aeroel", program.string()}));
   auto c = d.client();
-  const long id = submit(c, slow_case(150.0, 100, "endless"));
+  const long id = submit(c, slow_case(1.0, 100, "endless"));
   ASSERT_TRUE(wait_until([&] { return finished(status_of(c, id)); }, std::chrono::seconds(240)));
   const Json k = case_of(c, id);
   EXPECT_EQ(k["status"], "failed") << k.dump();
-  EXPECT_NE(k["error"].get<std::string>().find("TIMEOUT"), std::string::npos) << k.dump();
+  EXPECT_NE(k["error"].get<std::string>().find("ended TIMEOUT (TimeLimit)"), std::string::npos)
+      << k.dump();
   std::cout << "error: " << k["error"].get<std::string>() << "\n";
-  const std::string csv = series_csv(c, id);
-  EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 2);
+  EXPECT_EQ(series_csv(c, id), "t_s,x_m\n0,1\n") << "the rows it wrote are kept";
 }
 
 }  // namespace

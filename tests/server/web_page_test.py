@@ -174,7 +174,7 @@ def main():
             failures.append("the number of points went down")
         if columns != ["total_J", "energy_error_J"] or canvases != 2:
             failures.append(f"plotted {columns}, expected total_J and energy_error_J")
-        if not re.search(r"total energy \(J\): ?-?[0-9]", legend):
+        if not re.search(r"total energy \(J\):\s*-?[0-9]", legend):
             failures.append(f"hovering shows no value: legend '{legend}'")
         if os.path.getsize(SCREENSHOT) < 10000:
             failures.append("the screenshot is suspiciously small")
