@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Runs the three structural presets with ICEC and with the trapezoidal rule and draws their
-# energy balance errors into docs/energy.svg (the README's figure). Needs a build.
+# energy balance errors into docs/energy.svg (the README's figure). Needs a build, or
+# AEROEL=path/to/aeroel; and matplotlib (python3-matplotlib) for the figure.
 # The trapezoidal rule fails on flying-beam (exit 3); its partial series is plotted.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-aeroel=build/server/aeroel
+aeroel=${AEROEL:-build/server/aeroel}
 [ -x "$aeroel" ] || scripts/build.sh
 dirs=()
 for preset in cantilever-gravity free-chain flying-beam; do
@@ -15,5 +16,5 @@ for preset in cantilever-gravity free-chain flying-beam; do
     dirs+=("$dir")
   done
 done
-python3 scripts/plot_energy.py "${dirs[@]}" --out docs/energy.svg
+scripts/plot_energy.py "${dirs[@]}" --out docs/energy.svg
 echo "wrote docs/energy.svg"

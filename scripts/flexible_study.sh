@@ -7,10 +7,12 @@
 # figures in docs/flexible/ and a table of the classifications on stdout. About 9 minutes
 # on two cores. The pitch/plunge runs stop at |alpha| = ALPHA_LIMIT_DEG (default 25; the
 # presets' own limit is 15).
-# Needs a build.
+# Needs a build, or AEROEL=path/to/aeroel and STATIC_FLEXIBLE=path/to/static_flexible; and
+# matplotlib (python3-matplotlib) for the figures.
 set -uo pipefail
 cd "$(dirname "$0")/.."
-aeroel=build/server/aeroel
+aeroel=${AEROEL:-build/server/aeroel}
+static_flexible=${STATIC_FLEXIBLE:-build/bench/static_flexible}
 [ -x "$aeroel" ] || scripts/build.sh
 out=out/flexible
 mkdir -p "$out" docs/flexible
@@ -34,15 +36,15 @@ printf '%s\n' "${jobs[@]}" | xargs -P 2 -I{} bash -c '
   IFS="|" read -r preset dir extra <<< "{}"
   '"$aeroel"' run --preset "$preset" $extra --out '"$out"'/"$dir" > '"$out"'/"$dir".log 2>&1
   echo "$dir: exit $?"'
-[ -x build/bench/static_flexible ] || scripts/build.sh
-build/bench/static_flexible > $out/static.txt 2>&1
+[ -x "$static_flexible" ] || scripts/build.sh
+"$static_flexible" > $out/static.txt 2>&1
 grep -E "converged|method shows" $out/static.txt
-python3 scripts/plot_flexible.py shapes $out/flexible-fixed-a0 --amplify 10 --out docs/flexible/fixed-a0-shapes.svg
-python3 scripts/plot_flexible.py shapes $out/flexible-fixed-a5 --amplify 10 --out docs/flexible/fixed-a5-shapes.svg
-python3 scripts/plot_flexible.py normal $out/flexible-fixed-a0 --out docs/flexible/fixed-a0-normal.svg
-python3 scripts/plot_flexible.py normal $out/flexible-fixed-a5 --out docs/flexible/fixed-a5-normal.svg
+scripts/plot_flexible.py shapes $out/flexible-fixed-a0 --amplify 10 --out docs/flexible/fixed-a0-shapes.svg
+scripts/plot_flexible.py shapes $out/flexible-fixed-a5 --amplify 10 --out docs/flexible/fixed-a5-shapes.svg
+scripts/plot_flexible.py normal $out/flexible-fixed-a0 --out docs/flexible/fixed-a0-normal.svg
+scripts/plot_flexible.py normal $out/flexible-fixed-a5 --out docs/flexible/fixed-a5-normal.svg
 for u in 1.19 1.81 2.42 2.51; do
-  python3 scripts/plot_flexible.py compare $out/flexible-pp-u$u-rigid $out/flexible-pp-u$u \
+  scripts/plot_flexible.py compare $out/flexible-pp-u$u-rigid $out/flexible-pp-u$u \
     --out docs/flexible/pp-u$u-alpha.svg
 done
 # Fig. 23 (and 26: the 10-degree release, when its steady start converges).
@@ -51,9 +53,9 @@ for d in flexible-pp-u1.81 flexible-pp-u1.81-rigid flexible-pp-u2.42 flexible-pp
          flexible-pp-u2.42-d10 flexible-pp-u2.42-d10-rigid; do
   [ "$(wc -l < $out/$d/series.csv)" -gt 2 ] && phase+=("$out/$d")
 done
-python3 scripts/plot_flexible.py phase "${phase[@]}" --out docs/flexible/pp-phase.svg
-python3 scripts/plot_flexible.py shapes $out/flexible-pp-u1.81 --amplify 10 --out docs/flexible/pp-u1.81-shapes.svg
-python3 scripts/plot_flexible.py shapes $out/flexible-pp-u2.42 --amplify 10 --out docs/flexible/pp-u2.42-shapes.svg
+scripts/plot_flexible.py phase "${phase[@]}" --out docs/flexible/pp-phase.svg
+scripts/plot_flexible.py shapes $out/flexible-pp-u1.81 --amplify 10 --out docs/flexible/pp-u1.81-shapes.svg
+scripts/plot_flexible.py shapes $out/flexible-pp-u2.42 --amplify 10 --out docs/flexible/pp-u2.42-shapes.svg
 python3 - "$out" <<'PY'
 import json, os, sys
 out = sys.argv[1]

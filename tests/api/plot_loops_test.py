@@ -1,7 +1,8 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """scripts/plot_loops.py on a real run: a one-cycle agard-ct3 of 24 steps on a 96 x 33 grid
 (on 80 x 25 this case diverges at the trailing edge), plotted with a two-point experiment
-file; the SVG must parse as XML and hold both loops, both sets of points and their numbers.
+file; the SVG must parse, be of the figure's size and hold both loops (of the cycle's 25
+rows), both sets of points and their numbers (plots_test.check reads it back).
 
     plot_loops_test.py AEROEL_BINARY PLOT_LOOPS_SCRIPT
 """
@@ -9,7 +10,9 @@ import os
 import subprocess
 import sys
 import tempfile
-import xml.dom.minidom
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plots_test import check  # noqa: E402
 
 
 def main():
@@ -26,16 +29,10 @@ def main():
                     "5.95,.7502,.0168\n6.97,.9064,.0297\n")
         subprocess.run([sys.executable, script, run, "--experiment", experiment], check=True,
                        stdout=subprocess.DEVNULL)
-        svg = xml.dom.minidom.parse(os.path.join(run, "loops.svg"))
-        lines = svg.getElementsByTagName("polyline")
-        circles = svg.getElementsByTagName("circle")
-        assert len(lines) == 2, f"{len(lines)} loops"
-        # 25 rows: the last (only) cycle, closed.
-        assert all(len(l.getAttribute("points").split()) == 25 for l in lines)
-        assert len(circles) == 2 * 2 + 1, f"{len(circles)} circles"  # + the legend's
-        texts = [t.firstChild.data for t in svg.getElementsByTagName("text") if t.firstChild]
-        assert texts.count("1") >= 2 and texts.count("2") >= 2, texts
-        print("loops.svg: 2 loops of 25 points, 2 x 2 experimental points")
+        # 25 rows: the last (only) cycle, closed; the points numbered 1 and 2.
+        print(check(os.path.join(run, "loops.svg"), (9.1, 4.5), series=4,
+                    markers=[("series-cl-measured", 2), ("series-cm-measured", 2)],
+                    texts=["Euler (last cycle, 25 rows)", "1", "2"]))
 
 
 if __name__ == "__main__":

@@ -41,11 +41,14 @@ gtest_discover_tests(service_stream_test
                      PROPERTIES LABELS service RUN_SERIAL TRUE DISCOVERY_TIMEOUT 60)
 aeroel_fast_test_target(service_stream_test)
 
-# The Python client (clients/python, standard library only) against a real daemon.
+# The Python client (clients/python: the package aeroel, standard library only but for its
+# plot command) against a real daemon, run by Debian's interpreter, which has
+# python3-matplotlib and makes the venv of the install check (python3-venv).
 find_package(Python3 COMPONENTS Interpreter)
+find_program(AEROEL_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(Python3_Interpreter_FOUND)
   add_test(NAME PythonClient
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python_client_test.py
+           COMMAND ${AEROEL_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python_client_test.py
                    $<TARGET_FILE:aeroeld> ${PROJECT_SOURCE_DIR}/clients/python)
   set_tests_properties(PythonClient PROPERTIES LABELS service TIMEOUT 300)
 

@@ -1,6 +1,10 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """The Python client against a real aeroeld (issue 6, acceptance item 9): submit, stream,
-fetch. Usage: python_client_test.py AEROELD_BINARY CLIENT_DIR (ctest passes both)."""
+fetch; the package clients/python/aeroel (issue 18): its command line run from the source
+tree (python3 -m aeroel) and through the old aeroel_client.py, its `plot` command (the
+figure read back by tests/api/plots_test.py), and an offline install into a venv with the
+console script aeroel-client. Run by Debian's /usr/bin/python3, which has python3-matplotlib.
+Usage: python_client_test.py AEROELD_BINARY CLIENT_DIR (ctest passes both)."""
 
 import json
 import os
@@ -12,7 +16,11 @@ import unittest
 
 DAEMON, CLIENT_DIR = sys.argv[1], sys.argv[2]
 sys.path.insert(0, CLIENT_DIR)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "api"))
+import aeroel  # noqa: E402
 import aeroel_client  # noqa: E402
+from aeroel import cli, plots  # noqa: E402
+from plots_test import check  # noqa: E402
 
 # cantilever-gravity with 50 elements: about 1.2 ms per step here, so 1000 steps ~ 1.2 s,
 # long enough that the stream is read while the case runs.
@@ -29,7 +37,9 @@ class PythonClientTest(unittest.TestCase):
             stdout=subprocess.PIPE, text=True)
         line = cls.daemon.stdout.readline()
         cls.url = line.split()[3].rstrip("/")
-        cls.client = aeroel_client.Client(cls.url, token="py-token")
+        cls.client = aeroel.Client(cls.url, token="py-token")
+        cls.env = dict(os.environ, AEROEL_URL=cls.url, AEROELD_TOKEN="py-token",
+                       PYTHONPATH=CLIENT_DIR)
 
     @classmethod
     def tearDownClass(cls):
@@ -72,27 +82,113 @@ class PythonClientTest(unittest.TestCase):
         self.assertEqual(rest, list(range(151, 201)))
 
     def test_errors_carry_the_problem(self):
-        with self.assertRaises(aeroel_client.AeroelError) as caught:
+        with self.assertRaises(aeroel.AeroelError) as caught:
             self.client.submit(preset="free-chain", overrides={"time.dt_s": -1})
         self.assertEqual(caught.exception.status, 422)
         self.assertIn("time.dt_s", str(caught.exception))
-        with self.assertRaises(aeroel_client.AeroelError) as caught:
-            aeroel_client.Client(self.url, token="").cases()
+        with self.assertRaises(aeroel.AeroelError) as caught:
+            aeroel.Client(self.url, token="").cases()
         self.assertEqual(caught.exception.status, 401)
 
-    def test_command_line_submit_wait(self):
-        env = dict(os.environ, AEROEL_URL=self.url, AEROELD_TOKEN="py-token")
-        run = subprocess.run(
-            [sys.executable, os.path.join(CLIENT_DIR, "aeroel_client.py"), "submit", "--preset",
-             "free-chain", "--set", "time.t_end_s=2", "--set", "integrator=trapezoidal", "--wait"],
-            env=env, capture_output=True, text=True, timeout=120)
+    def run_client(self, *args, command=None):
+        """The command line as a Debian-style run without install (python3 -m aeroel), or
+        the given command; its exit status must be 0."""
+        run = subprocess.run((command or [sys.executable, "-m", "aeroel"]) + list(args),
+                             env=self.env, capture_output=True, text=True, timeout=120)
         self.assertEqual(run.returncode, 0, run.stderr)
-        case = json.loads(run.stdout)
-        self.assertEqual(case["status"], "succeeded")
-        summary = self.client.results(case["id"])
-        self.assertEqual(summary["integrator"], "trapezoidal")
-        self.assertEqual(summary["steps"], 20)
+        return run.stdout
 
+    def test_command_line_submit_wait(self):
+        for command in (None, [sys.executable, os.path.join(CLIENT_DIR, "aeroel_client.py")]):
+            case = json.loads(self.run_client(
+                "submit", "--preset", "free-chain", "--set", "time.t_end_s=2", "--set",
+                "integrator=trapezoidal", "--wait", command=command))
+            self.assertEqual(case["status"], "succeeded")
+            summary = self.client.results(case["id"])
+            self.assertEqual(summary["integrator"], "trapezoidal")
+            self.assertEqual(summary["steps"], 20)
+
+    def test_the_old_module_is_the_package(self):
+        self.assertIs(aeroel_client.Client, aeroel.Client)
+        self.assertIs(aeroel_client.AeroelError, aeroel.AeroelError)
+
+    def test_the_client_imports_without_matplotlib(self):
+        # matplotlib is imported where a figure is drawn, so submit, watch, series work
+        # on a Python without it.
+        self.run_client(command=[sys.executable, "-c",
+                                 "import sys, aeroel.cli; assert 'matplotlib' not in sys.modules"])
+
+    def test_plot_draws_the_energy_of_a_structure_case(self):
+        case = self.client.submit(preset="free-chain", overrides={"time.t_end_s": 5})
+        self.client.wait(case["id"], timeout_s=120)
+        with tempfile.TemporaryDirectory() as work:
+            for name, expected in (("energy.svg", {"series": 1, "texts": ["free-chain", "icec"]}),
+                                   ("energy.png", {})):
+                out = os.path.join(work, name)
+                self.assertEqual(self.run_client("plot", str(case["id"]), "--out", out).strip(), out)
+                print(check(out, (4.0, 3.6), **expected))
+
+    def test_plot_chooses_the_figure_by_the_columns(self):
+        """The service's JSON series of the other kinds (an empty cell is "")."""
+        kinds = (
+            ("boundary parent", ["mach", "status", "flutter_speed_index", "u_star",
+                                 "frequency_ratio", "crossings", "runs"],
+             [{"mach": 0.8, "status": "succeeded", "flutter_speed_index": 0.83, "u_star": 6.5,
+               "frequency_ratio": 0.98, "crossings": 1, "runs": 9},
+              {"mach": 0.9, "status": "succeeded", "flutter_speed_index": "", "u_star": "",
+               "frequency_ratio": "", "crossings": 0, "runs": 7},
+              {"mach": 0.85, "status": "succeeded", "flutter_speed_index": 0.50, "u_star": 3.9,
+               "frequency_ratio": 0.80, "crossings": 1, "runs": 8}],
+             (7.8, 4.0), {"series": 1, "markers": [("series-crossings-lowest", 2)],
+                          "texts": ["dip $V_f$ 0.500 at $M$ 0.85"]}),
+            ("flutter search", ["mach", "u_star", "growth_rate", "frequency", "classification",
+                                "hit_alpha_limit", "steps", "flow_failure"],
+             [{"mach": m, "u_star": u, "growth_rate": g, "frequency": 0.1, "classification": "damped",
+               "hit_alpha_limit": hit, "steps": 600, "flow_failure": ""}
+              for m, u, g, hit in ((0.5, 4, -0.01, 0), (0.5, 8, 0.04, 1), (0.3, 6, 0.001, 0))],
+             (5.8, 3.8), {"series": 2, "markers": [("points-", 3)], "texts": ["M = 0.3", "M = 0.5"]}),
+            ("aeroelastic", ["t", "alpha_deg", "h_over_c", "cl", "cm", "energy", "work"],
+             [{"t": t, "alpha_deg": 5 - t, "h_over_c": 0.01 * t, "cl": 0, "cm": 0, "energy": 1,
+               "work": 0} for t in range(5)],
+             (6.4, 5.8), {"series": 2}),
+        )
+        with tempfile.TemporaryDirectory() as work:
+            for kind, columns, samples, size, expected in kinds:
+                with self.subTest(kind):
+                    out = plots.save(cli.figure_for({"id": 1, "name": kind}, columns, samples),
+                                     os.path.join(work, kind.replace(" ", "-") + ".svg"))
+                    print(check(out, size, **expected))
+            with self.assertRaises(SystemExit):
+                cli.figure_for({"id": 1, "name": "x"}, ["step", "x"], [{"step": 0, "x": 1}])
+
+    def test_installs_offline_as_a_package(self):
+        """pip install --no-build-isolation (Debian's setuptools, nothing downloaded) into a
+        venv that sees Debian's packages; the console script aeroel-client talks to the
+        daemon. A copy of the source is installed, so the build leaves nothing in the tree."""
+        with tempfile.TemporaryDirectory(prefix="aeroel-venv-") as work:
+            source = os.path.join(work, "python")
+            shutil.copytree(CLIENT_DIR, source, ignore=shutil.ignore_patterns("__pycache__"))
+            venv = os.path.join(work, "venv")
+            subprocess.run([sys.executable, "-m", "venv", "--system-site-packages", venv],
+                           check=True, timeout=120)
+            pip = subprocess.run([os.path.join(venv, "bin", "pip"), "install", "--no-index",
+                                  "--no-build-isolation", source],
+                                 capture_output=True, text=True, timeout=300)
+            if pip.returncode != 0 and "invalid command 'bdist_wheel'" in pip.stdout + pip.stderr:
+                self.fail("Debian 12's setuptools (66) builds a wheel with python3-wheel, which "
+                          "is not installed: scripts/install-deps.sh must install it")
+            self.assertEqual(pip.returncode, 0, pip.stdout + pip.stderr)
+            env = {k: v for k, v in self.env.items() if k != "PYTHONPATH"}
+            self.client.submit(preset="free-chain", overrides={"time.t_end_s": 1})
+            listed = subprocess.run([os.path.join(venv, "bin", "aeroel-client"), "list"], env=env,
+                                    capture_output=True, text=True, timeout=60)
+            self.assertEqual(listed.returncode, 0, listed.stderr)
+            self.assertIn("free-chain", listed.stdout)
+            where = subprocess.run([os.path.join(venv, "bin", "python"), "-c",
+                                    "import aeroel, aeroel_client; print(aeroel.__file__)"],
+                                   env=env, capture_output=True, text=True, timeout=60, cwd=work)
+            self.assertEqual(where.returncode, 0, where.stderr)
+            self.assertTrue(where.stdout.startswith(venv), where.stdout)
 
 if __name__ == "__main__":
     unittest.main(argv=[sys.argv[0], "-v"])
