@@ -41,14 +41,9 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from aeroel import outputs, plots  # noqa: E402
 
 
-def run_label(summary):
-    label = summary["name"]
-    if isinstance(summary.get("structure_type"), str) and summary["structure_type"]:
-        label += f" ({summary['structure_type']})"
-    u = outputs.number(summary.get("u_star"))
-    if u is not None:
-        label += f", U* = {u:g}"
-    return label
+def run_label(run_dir):
+    name, kind, u_star = outputs.flexible_identity(run_dir)
+    return name + (f" ({kind})" if kind else "") + (f", U* = {u_star:g}" if u_star is not None else "")
 
 
 def cmd_shapes(args):
@@ -75,22 +70,20 @@ def cmd_phase(args):
     curves = []
     for run in args.runs:
         alpha = outputs.alpha_history(run)
-        curves.append(plots.Curve(alpha.y, outputs.derivative(alpha.x, alpha.y),
-                                  run_label(outputs.summary(run))))
+        curves.append(plots.Curve(alpha.y, outputs.derivative(alpha.x, alpha.y), run_label(run)))
     plots.save(plots.phase(curves), args.out)
 
 
 def cmd_compare(args):
     curves, u_stars = [], []
     for run, label in ((args.rigid, "rigid"), (args.flexible, "flexible")):
-        summary = outputs.summary(run)
-        kind = summary.get("structure_type")
-        if isinstance(kind, str) and kind and kind != label:
-            print(f"warning: {run} is given as the {label} run but its structure_type is "
+        _, kind, u_star = outputs.flexible_identity(run)
+        if kind and kind != label:
+            print(f"warning: {run} is given as the {label} run but its structure type is "
                   f"{kind!r}", file=sys.stderr)
         alpha = outputs.alpha_history(run)
         curves.append(plots.Curve(alpha.x, alpha.y, label))
-        u_stars.append(outputs.number(summary.get("u_star")))
+        u_stars.append(u_star)
     if u_stars[0] is None and u_stars[1] is None:
         u_text = "U* not given"
     elif None not in u_stars and abs(u_stars[0] - u_stars[1]) <= 1e-9 * max(1.0, abs(u_stars[0])):

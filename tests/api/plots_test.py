@@ -141,13 +141,16 @@ def energy_run(d, case, integrator, fails):
                {"name": case, "integrator": integrator, "energy": {"scale_J": 2.0}})
 
 
-def flexible_run(d, structure_type, snapshots):
+def flexible_run(d, structure_type, snapshots, failed=False):
     t = [0.25 * n for n in range(80)]
     write(os.path.join(d, "series.csv"), csv_text(
         "t,alpha_deg,h_over_c,cl,cm,energy,work",
         [(x, 1.15 * math.cos(0.5 * x), 0, 0, 0, 1, 0) for x in t]))
-    write_json(os.path.join(d, "summary.json"),
-               {"name": os.path.basename(d), "structure_type": structure_type, "u_star": 1.81})
+    summary = {"name": os.path.basename(d), "structure_type": structure_type, "u_star": 1.81}
+    if failed:  # a failed run's summary: the type is in case.json, U* under derived
+        summary = {"name": os.path.basename(d), "status": "failed", "derived": {"u_star": 1.81}}
+        write_json(os.path.join(d, "case.json"), {"structure": {"type": structure_type}})
+    write_json(os.path.join(d, "summary.json"), summary)
     if not snapshots:
         return
     rows = []
@@ -258,7 +261,7 @@ class EveryScriptsFigureReadsBack(unittest.TestCase):
     def test_flexible(self):
         flexible, rigid = self.path("flexible", "pp"), self.path("flexible", "pp-rigid")
         flexible_run(flexible, "flexible", snapshots=7)
-        flexible_run(rigid, "rigid", snapshots=0)
+        flexible_run(rigid, "rigid", snapshots=0, failed=True)
         out = self.path("flexible", "shapes.svg")
         self.run_script("plot_flexible.py", "shapes", flexible, "--amplify", "10", "--out", out)
         print(check(out, (6.7, 4.6), series=1 + 4, texts=["t = 3 c/a_inf", "undeformed, t = 0"]))
@@ -273,7 +276,8 @@ class EveryScriptsFigureReadsBack(unittest.TestCase):
         print(check(out, (6.0, 5.0)))
         out = self.path("flexible", "phase.svg")
         self.run_script("plot_flexible.py", "phase", flexible, rigid, "--out", out)
-        print(check(out, (6.0, 5.0), series=2, markers=[("series-", 2)]))  # the start circles
+        print(check(out, (6.0, 5.0), series=2, markers=[("series-", 2)],  # the start circles
+                    texts=["pp (flexible), U* = 1.81", "pp-rigid (rigid), U* = 1.81"]))
         out = self.path("flexible", "compare.svg")
         self.run_script("plot_flexible.py", "compare", rigid, flexible, "--out", out)
         print(check(out, (6.0, 4.4), series=2, texts=["Pitch response, rigid and flexible airfoil, U* = 1.81"]))

@@ -140,6 +140,20 @@ def boundary(run_dir: str) -> Boundary:
 
 # ------------------------------------------------------------------------ flexible runs
 
+def flexible_identity(run_dir: str) -> Tuple[str, Optional[str], Optional[float]]:
+    """A flexible run's name, structure type ("flexible" or "rigid") and U*: from the
+    summary, else from what a failed run's summary and case.json still hold (the case's
+    structure.type, the summary's derived.u_star)."""
+    s = summary(run_dir)
+    kind = s.get("structure_type")
+    if not isinstance(kind, str) or not kind:
+        kind = json_file(os.path.join(run_dir, "case.json")).get("structure", {}).get("type")
+    u_star = number(s.get("u_star"))
+    if u_star is None:
+        u_star = number(s.get("derived", {}).get("u_star"))
+    return s["name"], kind if isinstance(kind, str) and kind else None, u_star
+
+
 def alpha_history(run_dir: str) -> Curve:
     """alpha(t*) of a flexible or rigid run, labelled by summary name."""
     rows = series(run_dir)
