@@ -48,7 +48,11 @@ void ThreadsExecutor::open() {
               << " case(s) belong to Slurm jobs of an earlier daemon; they wait for "
                  "`aeroeld --executor slurm` on this database to follow them\n";
   }
-  for (int i = 0; i < count_; ++i) threads_.emplace_back([this] { loop(); });
+  // Counted alive from here, so that /readyz never sees a worker that has not yet run.
+  for (int i = 0; i < count_; ++i) {
+    ++alive_;
+    threads_.emplace_back([this] { loop(); });
+  }
 }
 
 void ThreadsExecutor::start(const db::CaseRecord& record) {
@@ -99,7 +103,6 @@ void ThreadsExecutor::loop() {
   // Linux nices threads one by one: the solver yields the cores to the HTTP threads, so
   // the API and the streams stay responsive however long the runs are.
   setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), kWorkerNice);
-  ++alive_;
   for (;;) {
     db::CaseRecord record;
     std::shared_ptr<std::atomic<bool>> cancel_flag;
