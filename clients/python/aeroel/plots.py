@@ -113,11 +113,20 @@ def save(figure: "Figure", path: str) -> str:
     fmt = os.path.splitext(path)[1].lower().lstrip(".")
     if fmt not in FORMATS:
         raise ValueError(f"{path}: the extension must be one of .svg, .png, .pdf")
-    import matplotlib
     metadata = {"svg": {"Date": None}, "pdf": {"CreationDate": None}, "png": {}}[fmt]
-    with matplotlib.rc_context(STYLE):
+    with _matplotlib().rc_context(STYLE):
         figure.savefig(path, format=fmt, dpi=PNG_DPI, metadata=metadata)
     return path
+
+
+def _matplotlib() -> Any:
+    """matplotlib, or an ImportError that says where to get it."""
+    try:
+        import matplotlib
+    except ImportError as e:
+        raise ImportError(f"{e}: the figures need matplotlib (Debian: apt-get install "
+                          "python3-matplotlib, and run them with /usr/bin/python3)") from e
+    return matplotlib
 
 
 F = TypeVar("F", bound=Callable[..., Any])
@@ -127,8 +136,7 @@ def _styled(draw: F) -> F:
     """Draws inside the house style: rcParams are read as artists are made, not at save."""
     @functools.wraps(draw)
     def wrapper(*args: Any, **kwargs: Any) -> Any:
-        import matplotlib
-        with matplotlib.rc_context(STYLE):
+        with _matplotlib().rc_context(STYLE):
             return draw(*args, **kwargs)
     return wrapper  # type: ignore[return-value]
 
@@ -136,12 +144,9 @@ def _styled(draw: F) -> F:
 def _figure(width_in: float, height_in: float) -> "Figure":
     """A figure on the Agg canvas, without pyplot's global state. Constrained layout keeps
     every label and legend inside the fixed size instead of clipping them."""
-    try:
-        from matplotlib.backends.backend_agg import FigureCanvasAgg
-        from matplotlib.figure import Figure
-    except ImportError as e:
-        raise ImportError(f"{e}: the figures need matplotlib (Debian: apt-get install "
-                          "python3-matplotlib, and run them with /usr/bin/python3)") from e
+    _matplotlib()
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
     figure = Figure(figsize=(width_in, height_in), layout="constrained")
     FigureCanvasAgg(figure)
     return figure
