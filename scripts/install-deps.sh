@@ -9,11 +9,12 @@ set -euo pipefail
 # client commands of aeroeld's Slurm executor (sbatch, squeue, scancel, scontrol).
 # libjs-dygraphs is the web page's charting library (compiled into the daemon);
 # python3-matplotlib draws the scripts' and the Python client's figures; python3-venv and
-# python3-setuptools install the Python client as a package without a download.
+# python3-setuptools and python3-wheel install the Python client as a package without a
+# download.
 packages=(g++ make cmake pkg-config libeigen3-dev libcpp-httplib-dev nlohmann-json3-dev
           libsqlite3-dev libgtest-dev python3 chromium
           slurmctld slurmd slurm-client munge
-          libjs-dygraphs python3-matplotlib python3-venv python3-setuptools)
+          libjs-dygraphs python3-matplotlib python3-venv python3-setuptools python3-wheel)
 
 missing=()
 for p in "${packages[@]}"; do
