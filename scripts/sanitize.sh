@@ -35,4 +35,5 @@ export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 # Tests that measure memory skip the bound (ASan's quarantine holds what was freed).
 export AEROEL_SANITIZED=1
-ctest --output-on-failure -j "$jobs" --timeout 1500 -L 'unit|service'
+# The figure tests run Python alone (matplotlib on files), nothing instrumented: left out.
+ctest --output-on-failure -j "$jobs" --timeout 1500 -L 'unit|service' -E '^Plots\.'
