@@ -23,12 +23,17 @@ std::string failure(const CommandResult& r, const std::string& program) {
   return message;
 }
 
-std::vector<std::string> fields(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream in(line);
-  std::string field;
-  while (std::getline(in, field, '|')) out.push_back(field);
-  return out;
+// squeue's output with a "%a|%b|..." format: a row of fields per line.
+std::vector<std::vector<std::string>> rows_of(const std::string& out) {
+  std::vector<std::vector<std::string>> rows;
+  std::stringstream lines(out);
+  for (std::string line; std::getline(lines, line);) {
+    std::vector<std::string> fields;
+    std::stringstream in(trimmed(line));
+    for (std::string field; std::getline(in, field, '|');) fields.push_back(field);
+    rows.push_back(std::move(fields));
+  }
+  return rows;
 }
 
 }  // namespace
@@ -87,10 +92,7 @@ std::optional<std::map<std::string, SlurmJobState>> SlurmCommands::states(
     error = failure(r, "squeue");
     return std::nullopt;
   }
-  std::stringstream in(r.out);
-  std::string line;
-  while (std::getline(in, line)) {
-    const std::vector<std::string> f = fields(trimmed(line));
+  for (const std::vector<std::string>& f : rows_of(r.out)) {
     if (f.size() >= 2) known[f[0]] = {f[1], f.size() >= 3 ? f[2] : ""};
   }
   return known;
@@ -105,10 +107,7 @@ std::optional<std::string> SlurmCommands::find(const std::string& name,
     error = failure(r, "squeue");
     return std::nullopt;
   }
-  std::stringstream in(r.out);
-  std::string line;
-  while (std::getline(in, line)) {
-    const std::vector<std::string> f = fields(trimmed(line));
+  for (const std::vector<std::string>& f : rows_of(r.out)) {
     if (f.size() == 2 && std::filesystem::path(f[1]) == dir) return f[0];
   }
   return std::nullopt;

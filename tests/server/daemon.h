@@ -210,6 +210,22 @@ inline bool stream_events(const Daemon& d, long id, const std::string& last_even
 // The cantilever-gravity preset with 50 elements: about 1.2 ms per step on this 2-core
 // machine when idle, so `t_end_s = 1` (1000 steps) runs about 1.2 s, longer under load.
 // A case of about `t_end_s` * 1.2 s of work, sampled every `every` steps.
+// The service's case API in the tests' terms: POST a case (expecting 202), read it back.
+inline long submit_case(httplib::Client& c, const std::string& body) {
+  const Reply r = post(c, "/v1/cases", body);
+  if (r.status != 202) throw std::runtime_error("POST /v1/cases: " + std::to_string(r.status) + " " + r.text);
+  return r.body.value("id", -1L);
+}
+inline Json case_of(httplib::Client& c, long id) {
+  return get(c, "/v1/cases/" + std::to_string(id)).body;
+}
+inline std::string status_of(httplib::Client& c, long id) {
+  return case_of(c, id).value("status", "");
+}
+inline bool finished(const std::string& status) {
+  return status == "succeeded" || status == "failed" || status == "cancelled";
+}
+
 inline std::string slow_case(double t_end_s, int every = 10, const std::string& name = "slow") {
   Json body = {{"preset", "cantilever-gravity"},
                {"overrides",

@@ -40,13 +40,7 @@ class ServiceFamilyTest : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
   fs::path db() const { return dir_ / "a.db"; }
 
-  static Json case_of(httplib::Client& c, long id) {
-    return get(c, "/v1/cases/" + std::to_string(id)).body;
-  }
-  static bool finished(const Json& k) {
-    const std::string s = k.value("status", "");
-    return s == "succeeded" || s == "failed" || s == "cancelled";
-  }
+  static bool finished(const Json& k) { return testing::finished(k.value("status", "")); }
   static std::vector<Json> children(httplib::Client& c, long parent) {
     const Json list = get(c, "/v1/cases?parent=" + std::to_string(parent)).body;
     std::vector<Json> out(list["cases"].begin(), list["cases"].end());

@@ -37,20 +37,7 @@ class ServiceTest : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
   fs::path db() const { return dir_ / "var" / "aeroel.db"; }
 
-  static long submit(httplib::Client& c, const std::string& body) {
-    const Reply r = post(c, "/v1/cases", body);
-    EXPECT_EQ(r.status, 202) << r.text;
-    return r.body.value("id", -1L);
-  }
-  static Json case_of(httplib::Client& c, long id) {
-    return get(c, "/v1/cases/" + std::to_string(id)).body;
-  }
-  static std::string status_of(httplib::Client& c, long id) {
-    return case_of(c, id).value("status", "");
-  }
-  static bool finished(const std::string& s) {
-    return s == "succeeded" || s == "failed" || s == "cancelled";
-  }
+  static long submit(httplib::Client& c, const std::string& body) { return submit_case(c, body); }
   static bool wait_finished(httplib::Client& c, long id) {
     return wait_until([&] { return finished(status_of(c, id)); });
   }

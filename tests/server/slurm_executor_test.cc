@@ -58,20 +58,7 @@ class SlurmExecutorTest : public ::testing::Test {
     return args;
   }
 
-  static long submit(httplib::Client& c, const std::string& body) {
-    const Reply r = post(c, "/v1/cases", body);
-    EXPECT_EQ(r.status, 202) << r.text;
-    return r.body.value("id", -1L);
-  }
-  static Json case_of(httplib::Client& c, long id) {
-    return get(c, "/v1/cases/" + std::to_string(id)).body;
-  }
-  static std::string status_of(httplib::Client& c, long id) {
-    return case_of(c, id).value("status", "");
-  }
-  static bool finished(const std::string& s) {
-    return s == "succeeded" || s == "failed" || s == "cancelled";
-  }
+  static long submit(httplib::Client& c, const std::string& body) { return submit_case(c, body); }
   static std::string series_csv(httplib::Client& c, long id, long since = -1) {
     std::string path = "/v1/cases/" + std::to_string(id) + "/series?format=csv";
     if (since >= 0) path += "&since=" + std::to_string(since);
