@@ -33,5 +33,9 @@ add_subdirectory(solver)
 add_subdirectory(api)
 add_subdirectory(db)
 add_subdirectory(server)
+# The libraries other than the solver compile as unity builds (each target's sources in
+# batches of 8), as the sanitizer build does, which takes minutes off a clean build; the
+# solver keeps a translation unit per file.
+set_target_properties(aeroel_api aeroel_db aeroel_cli aeroel_service PROPERTIES UNITY_BUILD ON)
 add_subdirectory(bench)
 add_subdirectory(tests)

@@ -1,8 +1,8 @@
 // A flutter boundary in the service (issue 15, item 4): a parent case whose Mach points are
 // child cases in the persistent queue, run by the daemon's workers side by side.
 //
-// The case is tests/api/small_boundary.json at three Mach numbers (NACA 0012, 80 x 25 grid,
-// 6 periods of 40 steps per run, 6 runs per point): about 2-3 s of one core per point.
+// The case is tests/api/small_boundary.json at three Mach numbers (NACA 0012, 80 x 25 grid),
+// made cheaper (below).
 // What is asserted: the parent's results are `aeroel run`'s for the whole case (the same
 // boundary.csv, the same summary but for the wall time), a row per finished point streams on
 // the parent, a cancel reaches every child, and kill -9 re-runs only the points that were
@@ -28,9 +28,16 @@ std::string read_text(const fs::path& path) {
   return s.str();
 }
 
+// Cheaper than the file's (4 periods of 30 steps, 2 coarse runs, U* to 0.5): the family's
+// mechanics are under test here, not the boundary, and this one still crosses at each
+// Mach number (V_f 0.65, 0.65, 0.584), in about 1.4 s of one core per point.
 Json three_mach_boundary() {
   Json c = Json::parse(read_text(AEROEL_SOURCE_DIR "/tests/api/small_boundary.json"));
   c["boundary"]["machs"] = {0.3, 0.4, 0.5};
+  c["time"]["periods"] = 4;
+  c["time"]["steps_per_period"] = 30;
+  c["boundary"]["coarse_points"] = 2;
+  c["boundary"]["u_star_tolerance"] = 0.5;
   return c;
 }
 
@@ -152,20 +159,16 @@ TEST_F(ServiceFamilyTest, CancellingTheParentCancelsEveryPoint) {
 // running, not the finished one, and the parent ends with all three.
 TEST_F(ServiceFamilyTest, KillNineRedoesOnlyTheUnfinishedPoints) {
   long parent = 0;
-  Json first_done;
+  std::vector<Json> at_crash;  // the points as they were when the daemon died
   {
     Daemon d(db());
     auto c = d.client();
     parent = post(c, "/v1/cases", three_mach_boundary().dump()).body["id"];
     ASSERT_TRUE(wait_until(
         [&] {
-          for (const Json& k : children(c, parent)) {
-            if (k["status"] == "succeeded") {
-              first_done = k;
-              return true;
-            }
-          }
-          return false;
+          at_crash = children(c, parent);
+          return std::any_of(at_crash.begin(), at_crash.end(),
+                             [](const Json& k) { return k["status"] == "succeeded"; });
         },
         std::chrono::seconds(300)));
     d.crash();
@@ -174,17 +177,21 @@ TEST_F(ServiceFamilyTest, KillNineRedoesOnlyTheUnfinishedPoints) {
   auto c = again.client();
   ASSERT_TRUE(wait_until([&] { return finished(case_of(c, parent)); }, std::chrono::seconds(300)));
   EXPECT_EQ(case_of(c, parent)["status"], "succeeded");
-  int rerun = 0;
-  for (const Json& k : children(c, parent)) {
+  const std::vector<Json> after = children(c, parent);
+  ASSERT_EQ(after.size(), at_crash.size());
+  for (std::size_t i = 0; i < after.size(); ++i) {
+    const Json& k = after[i];
     EXPECT_EQ(k["status"], "succeeded") << k.dump();
-    if (k["id"] == first_done["id"]) {
+    const std::string before = at_crash[i]["status"];
+    if (before == "succeeded") {
       EXPECT_EQ(k["attempts"], 1) << "a finished point is never run again";
-      EXPECT_EQ(k["finished"], first_done["finished"]);
+      EXPECT_EQ(k["finished"], at_crash[i]["finished"]);
+    } else if (before == "running") {
+      EXPECT_EQ(k["attempts"], 2) << "a point running at the crash runs again";
     } else {
-      rerun += k["attempts"].get<int>() == 2;
+      EXPECT_EQ(k["attempts"], 1) << "a point still queued at the crash runs once";
     }
   }
-  EXPECT_GE(rerun, 1) << "the points running at the crash ran again";
   const Json summary = get(c, "/v1/cases/" + std::to_string(parent) + "/results").body;
   EXPECT_EQ(summary["points"].size(), 3u);
   EXPECT_EQ(summary["points_failed"], 0);

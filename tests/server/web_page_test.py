@@ -207,7 +207,9 @@ def main():
         # A flutter boundary of three Mach numbers: a parent whose points arrive one by one;
         # the page draws V_f against M as they do.
         boundary = json.load(open(BOUNDARY_CASE))
-        boundary["boundary"]["machs"] = [0.3, 0.4, 0.5]
+        # Cheaper than the file's (as tests/server/service_family_test.cc makes it).
+        boundary["boundary"].update({"machs": [0.3, 0.4, 0.5], "coarse_points": 2, "u_star_tolerance": 0.5})
+        boundary["time"].update({"periods": 4, "steps_per_period": 30})
         js("document.getElementById('case-json').value = " + json.dumps(json.dumps(boundary)))
         js("document.getElementById('submit-json').click()")
         wait_for(f"/^\\d+$/.test(document.getElementById('watch-id').textContent) && "
